@@ -18,15 +18,29 @@
 //   filters; their facet output and ratio condition (rho = 8) are not implemented. Poles alone were
 //   too sparse for the slice analysis' k1 = 40 on the paper's rings (see the header).
 //
+// Two outputs: MedialAxisResult::axis, the filtered point set M for the slice analysis, and (on
+// request) MedialAxisResult::union_of_balls, every validated ball before the object-angle filter:
+// the union of balls that reconstructs the object (Amenta-Choi-Kolluri's polar balls, and the
+// medial Voronoi vertices). Przybylski's filter is a simplification for grasping and removes the
+// sheets bisecting 90° edges by design, so the reconstruction check belongs to the union.
+//
+// Speed (measured with bench_medial_axis and perf, see the README): the Delaunay input is joggled by
+// 1e-8 rho (MedialAxisOptions::joggle) so that the degenerate ray-grid and analytic samples do not
+// send CGAL's predicates to exact arithmetic, and the sequential triangulation uses the sequential
+// data structure.
+//
 // This is the only translation unit that includes CGAL's Delaunay_triangulation_3.
 
 #include "medial_grasp/medial/medial_axis.hpp"
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <ctime>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -57,19 +71,61 @@ using Point = K::Point_3;
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>;
 using Cb = CGAL::Triangulation_cell_base_with_info_3<std::uint32_t, K,
                                                      CGAL::Delaunay_triangulation_cell_base_3<K>>;
+// The sequential data structure by default; the concurrent one only for CGAL's parallel insertion
+// (MedialAxisOptions::parallel_delaunay): its compact container with thread-local free lists cost
+// about 10 % of the insertion time even when used from one thread.
+using DelaunaySeq =
+    CGAL::Delaunay_triangulation_3<K, CGAL::Triangulation_data_structure_3<Vb, Cb, CGAL::Sequential_tag>>;
 #ifdef CGAL_LINKED_WITH_TBB
-using Concurrency = CGAL::Parallel_tag;
-#else
-using Concurrency = CGAL::Sequential_tag;
+using DelaunayPar =
+    CGAL::Delaunay_triangulation_3<K, CGAL::Triangulation_data_structure_3<Vb, Cb, CGAL::Parallel_tag>>;
 #endif
-using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb, Concurrency>;
-using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Process CPU time (all threads) [s].
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// splitmix64 finaliser.
+std::uint64_t mix64(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+std::uint64_t bits_of(double x) {
+  x += 0.0;  // -0.0 -> +0.0: equal coordinates get equal bits
+  std::uint64_t b = 0;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+// The Delaunay input point of sample p with unit normal n (MedialAxisOptions::joggle): p moved by at
+// most `delta` per coordinate, by an offset that depends only on p's coordinates (equal samples
+// stay equal). The coordinate along an axis-aligned normal is not moved: samples of an
+// axis-aligned plane are exactly coplanar, and lifting them off it by delta turns the flat cells
+// into slivers with huge circumspheres (measured: 10^6 box samples took 40 % more Delaunay time).
+Point joggled(const Eigen::Vector3d& p, const Eigen::Vector3d& n, double delta) {
+  if (!(delta > 0.0)) return Point(p.x(), p.y(), p.z());
+  std::uint64_t h = mix64(bits_of(p.x()) ^ 0x9E3779B97F4A7C15ULL);
+  h = mix64(h ^ bits_of(p.y()));
+  h = mix64(h ^ bits_of(p.z()));
+  double q[3];
+  for (int k = 0; k < 3; ++k) {
+    h = mix64(h + 0x9E3779B97F4A7C15ULL);
+    const double u = static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);  // [0, 1)
+    q[k] = std::abs(n[k]) >= 1.0 - 1e-9 ? p[k] : p[k] + (2.0 * u - 1.0) * delta;
+  }
+  return Point(q[0], q[1], q[2]);
 }
 
 // Runs f(i) for i in [0, n), with TBB when `parallel` and available.
@@ -108,6 +164,7 @@ void validate_options(const MedialAxisOptions& o) {
   if (!(o.max_spoke_normal_angle >= 0.0 && o.max_spoke_normal_angle <= kPi))
     bad("max_spoke_normal_angle must be in [0, pi]", o.max_spoke_normal_angle);
   if (o.min_samples < 5) bad("min_samples must be >= 5", static_cast<double>(o.min_samples));
+  if (!(o.joggle >= 0.0 && o.joggle <= 1e-3)) bad("joggle must be in [0, 1e-3]", o.joggle);
 }
 
 Status check_samples(const SurfaceSamples& s, std::vector<Eigen::Vector3d>* unit_normals) {
@@ -183,6 +240,81 @@ double object_angle(const Eigen::Vector3d& c, const std::vector<Eigen::Vector3d>
   return std::acos(std::clamp(min_dot, -1.0, 1.0));
 }
 
+// Affine dimension (0-3) of the samples, with CGAL's exact predicates on the original coordinates
+// (the joggle would make coplanar samples span three dimensions). Linear; exits at the first four
+// points in general position.
+int affine_dimension(const std::vector<Eigen::Vector3d>& pts) {
+  auto P = [&](std::size_t i) { return Point(pts[i].x(), pts[i].y(), pts[i].z()); };
+  std::size_t i1 = 0, i2 = 0;
+  for (i1 = 1; i1 < pts.size() && P(i1) == P(0); ++i1) {
+  }
+  if (i1 == pts.size()) return 0;
+  for (i2 = i1 + 1; i2 < pts.size() && CGAL::collinear(P(0), P(i1), P(i2)); ++i2) {
+  }
+  if (i2 >= pts.size()) return 1;
+  for (std::size_t i3 = i2 + 1; i3 < pts.size(); ++i3)
+    if (CGAL::orientation(P(0), P(i1), P(i2), P(i3)) != CGAL::COPLANAR) return 3;
+  return 2;
+}
+
+// The finite cells of the Delaunay triangulation: circumcentres (Voronoi vertices) computed from
+// the original samples, squared radii (-1 when not finite) and vertex (sample) indices.
+struct CellTable {
+  std::size_t vertices = 0;
+  int dimension = -1;
+  std::vector<Eigen::Vector3d> circumcenter;
+  std::vector<double> radius2;
+  std::vector<std::array<std::uint32_t, 4>> vertex;
+};
+
+// Inserts `input` into `dt` (CGAL spatially sorts the range: Hilbert order with BRIO) and fills the
+// cell table; `t_cells` receives the time between insertion and cell extraction. Also flags the
+// samples that have an inner pole (a finite incident cell with (c - p).n < 0) in `has_pole`.
+template <class Dt>
+void triangulate(Dt& dt, std::vector<std::pair<Point, std::uint32_t>>* input,
+                 const std::vector<Eigen::Vector3d>& pts, const std::vector<Eigen::Vector3d>& normals,
+                 bool parallel, MedialAxisStats* stats, CellTable* out, std::vector<std::uint8_t>* has_pole,
+                 std::chrono::steady_clock::time_point* t_cells, double* cpu_cells) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = process_cpu_seconds();
+  dt.insert(input->begin(), input->end());
+  std::vector<std::pair<Point, std::uint32_t>>().swap(*input);
+  stats->delaunay_seconds = seconds_since(t0);
+  stats->delaunay_cpu_seconds = process_cpu_seconds() - c0;
+  *t_cells = std::chrono::steady_clock::now();
+  *cpu_cells = process_cpu_seconds();
+  out->vertices = dt.number_of_vertices();
+  out->dimension = dt.dimension();
+  if (out->dimension < 3) return;
+  std::vector<typename Dt::Cell_handle> cells;
+  cells.reserve(dt.number_of_finite_cells());
+  for (typename Dt::Cell_handle c : dt.finite_cell_handles()) cells.push_back(c);
+  out->circumcenter.resize(cells.size());
+  out->radius2.resize(cells.size());
+  out->vertex.resize(cells.size());
+  // Relaxed atomic flags: several cells set the same sample's flag concurrently.
+  std::vector<std::atomic<std::uint8_t>> pole_flag(pts.size());
+  for_each_index(cells.size(), parallel, [&](std::size_t i) {
+    const typename Dt::Cell_handle c = cells[i];
+    std::array<std::uint32_t, 4>& v = out->vertex[i];
+    for (int k = 0; k < 4; ++k) v[k] = c->vertex(k)->info();
+    const Point cc = CGAL::circumcenter(Point(pts[v[0]].x(), pts[v[0]].y(), pts[v[0]].z()),
+                                        Point(pts[v[1]].x(), pts[v[1]].y(), pts[v[1]].z()),
+                                        Point(pts[v[2]].x(), pts[v[2]].y(), pts[v[2]].z()),
+                                        Point(pts[v[3]].x(), pts[v[3]].y(), pts[v[3]].z()));
+    const Eigen::Vector3d center(cc.x(), cc.y(), cc.z());
+    out->circumcenter[i] = center;
+    const double r2 = (center - pts[v[0]]).squaredNorm();
+    const bool finite = center.allFinite() && std::isfinite(r2);
+    out->radius2[i] = finite ? r2 : -1.0;
+    if (!finite) return;
+    for (int k = 0; k < 4; ++k)
+      if ((center - pts[v[k]]).dot(normals[v[k]]) < 0.0) pole_flag[v[k]].store(1, std::memory_order_relaxed);
+  });
+  has_pole->resize(pts.size());
+  for (std::size_t s = 0; s < pts.size(); ++s) (*has_pole)[s] = pole_flag[s].load(std::memory_order_relaxed);
+}
+
 struct GridKey {
   std::int64_t x, y, z;
   bool operator==(const GridKey& o) const { return x == o.x && y == o.y && z == o.z; }
@@ -202,6 +334,7 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
                                      const MedialAxisOptions& options) {
   validate_options(options);
   const auto t_start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
   MedialAxisResult result;
   MedialAxisStats& stats = result.stats;
   stats.input_samples = samples.size();
@@ -224,37 +357,43 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
   const double rho = samples.resolution;
   const std::vector<Eigen::Vector3d>& pts = samples.points;
 
-  // --- Delaunay triangulation (CGAL spatially sorts the range; parallel with TBB).
-  const auto t_delaunay = std::chrono::steady_clock::now();
+  // --- Delaunay triangulation of the (joggled) samples; CGAL spatially sorts the range.
   std::vector<std::pair<Point, std::uint32_t>> input;
   input.reserve(n);
   Eigen::Vector3d lo = pts[0], hi = pts[0];
+  const double joggle = options.joggle * rho;
   for (std::size_t i = 0; i < n; ++i) {
-    input.emplace_back(Point(pts[i].x(), pts[i].y(), pts[i].z()), static_cast<std::uint32_t>(i));
+    input.emplace_back(joggled(pts[i], normals[i], joggle), static_cast<std::uint32_t>(i));
     lo = lo.cwiseMin(pts[i]);
     hi = hi.cwiseMax(pts[i]);
   }
-  const Eigen::Vector3d pad = Eigen::Vector3d::Constant(1e-6 + 1e-3 * (hi - lo).norm());
-#ifdef CGAL_LINKED_WITH_TBB
-  Delaunay::Lock_data_structure locking(
-      CGAL::Bbox_3(lo.x() - pad.x(), lo.y() - pad.y(), lo.z() - pad.z(), hi.x() + pad.x(),
-                   hi.y() + pad.y(), hi.z() + pad.z()),
-      50);
-  Delaunay dt(options.parallel && options.parallel_delaunay ? &locking : nullptr);
-#else
-  (void)pad;
-  Delaunay dt;
-#endif
+  CellTable cells;
+  std::vector<std::uint8_t> has_pole;
+  auto t_poles = std::chrono::steady_clock::now();
+  double cpu_poles = process_cpu_seconds();
   try {
-    dt.insert(input.begin(), input.end());
+#ifdef CGAL_LINKED_WITH_TBB
+    if (options.parallel && options.parallel_delaunay) {
+      const Eigen::Vector3d pad = Eigen::Vector3d::Constant(1e-6 + 1e-3 * (hi - lo).norm() + joggle);
+      DelaunayPar::Lock_data_structure locking(
+          CGAL::Bbox_3(lo.x() - pad.x(), lo.y() - pad.y(), lo.z() - pad.z(), hi.x() + pad.x(),
+                       hi.y() + pad.y(), hi.z() + pad.z()),
+          50);
+      DelaunayPar dt(&locking);
+      triangulate(dt, &input, pts, normals, options.parallel, &stats, &cells, &has_pole, &t_poles, &cpu_poles);
+    } else
+#endif
+    {
+      DelaunaySeq dt;
+      triangulate(dt, &input, pts, normals, options.parallel, &stats, &cells, &has_pole, &t_poles, &cpu_poles);
+    }
   } catch (const std::exception& e) {
     result.status = Status(StatusCode::kInternal, std::string("compute_medial_axis: CGAL: ") + e.what());
     return result;
   }
-  std::vector<std::pair<Point, std::uint32_t>>().swap(input);
-  stats.delaunay_vertices = dt.number_of_vertices();
+  stats.delaunay_vertices = cells.vertices;
   stats.duplicate_samples = n - stats.delaunay_vertices;
-  stats.delaunay_seconds = seconds_since(t_delaunay);
+  if (cells.dimension == 3 && joggle > 0.0) cells.dimension = affine_dimension(pts);
   if (stats.delaunay_vertices < options.min_samples) {
     std::ostringstream m;
     m << "compute_medial_axis: only " << stats.delaunay_vertices << " distinct samples of " << n
@@ -262,63 +401,44 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
     result.status = Status(StatusCode::kDegenerate, m.str());
     return result;
   }
-  if (dt.dimension() < 3) {
+  if (cells.dimension < 3) {
     std::ostringstream m;
     m << "compute_medial_axis: the " << stats.delaunay_vertices << " distinct samples span only "
-      << dt.dimension() << " dimension(s) (all " << (dt.dimension() == 2 ? "coplanar" : "collinear")
+      << cells.dimension << " dimension(s) (all " << (cells.dimension == 2 ? "coplanar" : "collinear")
       << "): no solid to take the medial axis of";
     result.status = Status(StatusCode::kDegenerate, m.str());
     return result;
   }
+  std::vector<Eigen::Vector3d>& circumcenter = cells.circumcenter;
+  std::vector<double>& radius2 = cells.radius2;
+  std::vector<std::array<std::uint32_t, 4>>& cell_vertices = cells.vertex;
+  stats.finite_cells = circumcenter.size();
 
-  // --- Circumcentres of the finite cells (the Voronoi vertices).
-  const auto t_poles = std::chrono::steady_clock::now();
-  std::vector<Delaunay::Cell_handle> cells;
-  cells.reserve(dt.number_of_finite_cells());
-  for (Delaunay::Cell_handle c : dt.finite_cell_handles()) {
-    c->info() = static_cast<std::uint32_t>(cells.size());
-    cells.push_back(c);
-  }
-  stats.finite_cells = cells.size();
-  std::vector<Eigen::Vector3d> circumcenter(cells.size());
-  std::vector<double> radius2(cells.size());
-  std::vector<std::array<std::uint32_t, 4>> cell_vertices(cells.size());
-  for_each_index(cells.size(), options.parallel, [&](std::size_t i) {
-    const Delaunay::Cell_handle c = cells[i];
-    const Point cc = CGAL::circumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
-                                        c->vertex(2)->point(), c->vertex(3)->point());
-    circumcenter[i] = Eigen::Vector3d(cc.x(), cc.y(), cc.z());
-    for (int k = 0; k < 4; ++k) cell_vertices[i][k] = c->vertex(k)->info();
-    const double r2 = (circumcenter[i] - pts[cell_vertices[i][0]]).squaredNorm();
-    radius2[i] = circumcenter[i].allFinite() && std::isfinite(r2) ? r2 : -1.0;
-  });
-  std::vector<Delaunay::Cell_handle>().swap(cells);
-  dt.clear();
-
-  // --- Inner pole of each sample: the farthest circumcentre with (c - p).n < 0.
-  std::vector<double> best_r2(n, -1.0);
-  std::vector<std::uint32_t> best_cell(n, kNone);
-  for (std::size_t i = 0; i < circumcenter.size(); ++i) {
-    if (radius2[i] < 0.0) continue;
-    for (int k = 0; k < 4; ++k) {
-      const std::uint32_t s = cell_vertices[i][k];
-      if ((circumcenter[i] - pts[s]).dot(normals[s]) < 0.0 && radius2[i] > best_r2[s]) {
-        best_r2[s] = radius2[i];
-        best_cell[s] = static_cast<std::uint32_t>(i);
-      }
-    }
-  }
   // Distinct pole cells in sample order (deterministic), or every finite cell.
   std::vector<std::uint32_t> pole_cells;
+  for (std::size_t s = 0; s < n; ++s) stats.poles += has_pole[s];
+  std::vector<std::uint8_t>().swap(has_pole);
   if (options.point_set == MedialPointSet::kVoronoiVertices) {
-    for (std::size_t s = 0; s < n; ++s) stats.poles += best_cell[s] != kNone ? 1 : 0;
+    pole_cells.reserve(circumcenter.size());
     for (std::size_t i = 0; i < circumcenter.size(); ++i)
       if (radius2[i] >= 0.0) pole_cells.push_back(static_cast<std::uint32_t>(i));
   } else {
+    // Inner pole of each sample: the farthest circumcentre with (c - p).n < 0.
+    std::vector<double> best_r2(n, -1.0);
+    std::vector<std::uint32_t> best_cell(n, kNone);
+    for (std::size_t i = 0; i < circumcenter.size(); ++i) {
+      if (radius2[i] < 0.0) continue;
+      for (int k = 0; k < 4; ++k) {
+        const std::uint32_t s = cell_vertices[i][k];
+        if ((circumcenter[i] - pts[s]).dot(normals[s]) < 0.0 && radius2[i] > best_r2[s]) {
+          best_r2[s] = radius2[i];
+          best_cell[s] = static_cast<std::uint32_t>(i);
+        }
+      }
+    }
     std::vector<char> seen(circumcenter.size(), 0);
     for (std::size_t s = 0; s < n; ++s) {
       if (best_cell[s] == kNone) continue;
-      ++stats.poles;
       if (!seen[best_cell[s]]) {
         seen[best_cell[s]] = 1;
         pole_cells.push_back(best_cell[s]);
@@ -443,11 +563,18 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
   std::vector<double>().swap(radius2);
   std::vector<std::array<std::uint32_t, 4>>().swap(cell_vertices);
   stats.poles_seconds = seconds_since(t_poles);
+  stats.poles_cpu_seconds = process_cpu_seconds() - cpu_poles;
 
-  // --- Per-ball filters (object angle, inside test, radius snap), in parallel.
+  // --- Per-ball filters (object angle, inside test, radius snap), in parallel. `valid`: the ball
+  // passes the medial condition, the inside test and the snap (the union of balls); `keep`: it
+  // also passes the object-angle filter (the axis). Balls failing the object angle are validated
+  // only for the union (MedialAxisOptions::keep_union_of_balls).
   const auto t_filter = std::chrono::steady_clock::now();
+  const double cpu_filter = process_cpu_seconds();
+  const bool want_union = options.keep_union_of_balls;
   std::vector<double> angle(m, 0.0);
   std::vector<char> keep(m, 0);
+  std::vector<char> valid(m, 0);
   std::vector<char> angle_ok(m, 0);
   std::vector<char> medial_ok(m, 0);
   const bool medial_condition =
@@ -467,8 +594,8 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
       if (normal_angle + 1e-12 < options.min_medial_angle) return;
     }
     medial_ok[g] = 1;
-    if (angle[g] + 1e-12 < options.min_object_angle) return;
-    angle_ok[g] = 1;
+    angle_ok[g] = angle[g] + 1e-12 >= options.min_object_angle ? 1 : 0;
+    if (!angle_ok[g] && !want_union) return;
     const Eigen::Vector3d& c = center[g];
     double r = radius[g];
     if (options.inside) {
@@ -491,12 +618,27 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
     }
     if (!(r > 0.0) || !std::isfinite(r)) return;
     radius[g] = r;
-    keep[g] = 1;
+    valid[g] = 1;
+    keep[g] = angle_ok[g];
   });
   for (std::size_t g = 0; g < m; ++g) {
     stats.after_medial_angle += medial_ok[g] ? 1 : 0;
     stats.after_object_angle += angle_ok[g] ? 1 : 0;
     stats.after_inside += keep[g] ? 1 : 0;
+  }
+  result.union_of_balls.resolution = samples.resolution;
+  if (want_union) {
+    MedialAxis& u = result.union_of_balls;
+    for (std::size_t g = 0; g < m; ++g) stats.union_balls += valid[g] ? 1 : 0;
+    u.centers.reserve(stats.union_balls);
+    u.radii.reserve(stats.union_balls);
+    u.object_angles.reserve(stats.union_balls);
+    for (std::size_t g = 0; g < m; ++g) {
+      if (!valid[g]) continue;
+      u.centers.push_back(center[g]);
+      u.radii.push_back(radius[g]);
+      u.object_angles.push_back(angle[g]);
+    }
   }
 
   // --- Relative radius floor.
@@ -535,11 +677,13 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
   }
   stats.after_scale_axis = kept_c.size();
   stats.filter_seconds = seconds_since(t_filter);
+  stats.filter_cpu_seconds = process_cpu_seconds() - cpu_filter;
 
   result.axis.centers = std::move(kept_c);
   result.axis.radii = std::move(kept_r);
   result.axis.object_angles = std::move(kept_a);
   stats.total_seconds = seconds_since(t_start);
+  stats.total_cpu_seconds = process_cpu_seconds() - cpu_start;
   if (result.axis.size() == 0) {
     std::ostringstream msg;
     msg << "compute_medial_axis: no ball survived the filters (" << stats.poles << " poles, "

@@ -120,10 +120,33 @@ struct MedialAxisOptions {
   /// measured with bench_medial_axis on the shared 2-core machine (load ~9), the parallel insertion
   /// took 3-4x the CPU time of the sequential one (box 10^5 samples: 3.15 s against 0.88 s; sphere
   /// 10^6: 27.3 s against 13.2 s, wall 118 s against 33 s): lock retries and spinning workers.
-  /// Worth re-measuring on an idle machine with more cores.
+  /// Worth re-measuring on an idle machine with more cores. Without it the triangulation uses
+  /// CGAL's sequential data structure (no concurrent container, no thread-local free lists:
+  /// about 10 % of the insertion time in the perf profile of 10^5 box samples).
   bool parallel_delaunay = false;
   /// Fewer distinct samples than this give StatusCode::kDegenerate (at least 5).
   std::size_t min_samples = 5;
+  /// Also return MedialAxisResult::union_of_balls: every ball that passes the medial condition,
+  /// the inside test and the radius snap, whatever its object angle (the union-of-balls
+  /// representation the reconstruction check is about). Off by default because it costs the inside
+  /// test and the mesh distance of every ball the object-angle filter drops (measured at 10^6
+  /// samples of the salt can: 1.4 million balls against 5 thousand kept ones, see the README);
+  /// with min_object_angle = 0 and no radius floor or scale-axis pruning the union equals `axis`.
+  bool keep_union_of_balls = false;
+  /// Numerical joggle of the Delaunay input, relative to rho (Qhull's option 'QJ' does the same
+  /// for its hulls): the triangulation is built on points moved by a deterministic pseudo-random
+  /// offset of at most joggle * rho per coordinate (a function of the point's coordinates, so equal
+  /// samples stay equal and are still removed as duplicates); circumcentres and radii are then
+  /// computed from the original samples. Ray-grid and analytic samples are highly degenerate
+  /// (cospherical spheres, cocircular rings of a cylinder, coplanar grids), which makes CGAL's
+  /// filtered predicates fall back to exact arithmetic: measured with perf on 10^5 sphere samples
+  /// without joggle, about half of the Delaunay time was spent in CGAL::Mpzf. The default 1e-8 rho
+  /// is far below any geometric tolerance (2 nm at rho = 0.2 mm). The coordinate along an
+  /// axis-aligned normal is left exact (axis-aligned faces stay exactly planar: lifting their
+  /// samples off the plane made 10^6 box samples 40 % slower). Duplicated samples with different
+  /// normals may then stay distinct vertices 1e-8 rho apart (their cells have no finite
+  /// circumcentre and are skipped). 0 turns it off. Must lie in [0, 1e-3].
+  double joggle = 1e-8;
 };
 
 /// Ball counts after each stage of compute_medial_axis() and the time spent, for the bench and the
@@ -151,17 +174,37 @@ struct MedialAxisStats {
   std::size_t after_radius_floor = 0;
   /// After the scale-axis pruning (the final count).
   std::size_t after_scale_axis = 0;
-  /// Wall-clock times [s].
+  /// Balls of MedialAxisResult::union_of_balls (0 unless MedialAxisOptions::keep_union_of_balls).
+  std::size_t union_balls = 0;
+  /// Wall-clock times [s]: Delaunay insertion; Voronoi vertices, poles and merging; per-ball
+  /// filters; the whole call.
   double delaunay_seconds = 0.0;
   double poles_seconds = 0.0;
   double filter_seconds = 0.0;
   double total_seconds = 0.0;
+  /// CPU time of the whole process (all threads, CLOCK_PROCESS_CPUTIME_ID) over the same stages
+  /// [s]: less distorted by other load than the wall-clock times; includes other threads of the
+  /// caller's process if it runs any.
+  double delaunay_cpu_seconds = 0.0;
+  double poles_cpu_seconds = 0.0;
+  double filter_cpu_seconds = 0.0;
+  double total_cpu_seconds = 0.0;
 };
 
 /// Result of compute_medial_axis(): status, the balls, and the per-stage statistics.
 struct MedialAxisResult {
   Status status;
+  /// The filtered medial axis (object angle, radius floor, scale axis applied): the point set M the
+  /// slice analysis (§II-C) and the candidate heuristics work on.
   MedialAxis axis;
+  /// With MedialAxisOptions::keep_union_of_balls: the object as a union of balls, every validated
+  /// ball (medial condition, inside test, radius snap) with its object angle, before the
+  /// object-angle filter, the radius floor and the scale-axis pruning; `axis` is a subset of it
+  /// (same centres and radii). This is what check_reconstruction() is meant for: the 120°
+  /// object-angle filter removes by design the sheets bisecting 90° edges (every ball there touches
+  /// the two faces at exactly 90°), so `axis` alone leaves a gap of (sqrt(2) - 1) r at an edge of a
+  /// box of half-thickness r. Empty when the option is off.
+  MedialAxis union_of_balls;
   MedialAxisStats stats;
 };
 
@@ -175,7 +218,8 @@ struct MedialAxisResult {
 /// input): then options.inside or the normals decide inside. Untrusted samples never crash:
 /// fewer than options.min_samples distinct points, all points coplanar -> kDegenerate; a NaN/Inf
 /// coordinate or normal, mismatched sizes, rho <= 0 -> kInvalidInput (the message names the index).
-/// Bad options (negative thresholds, scale factor in (0, 1)) throw std::invalid_argument.
+/// Bad options (negative thresholds, scale factor in (0, 1), joggle outside [0, 1e-3]) throw
+/// std::invalid_argument.
 MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQuery* mesh = nullptr,
                                      const MedialAxisOptions& options = {});
 
@@ -197,7 +241,8 @@ struct ReconstructionReport {
   bool ok = false;
 };
 
-/// Union-of-balls reconstruction check (issue "Medial axis"): every surface sample should lie
+/// Union-of-balls reconstruction check (issue "Medial axis"; run it on
+/// MedialAxisResult::union_of_balls, see there): every surface sample should lie
 /// within gap_tolerance of some ball's surface (default 2 rho) and no ball should poke out of the
 /// mesh by more than protrusion_tolerance (default rho). `mesh` may be null (then the protrusion
 /// is measured against the samples). Negative tolerances mean "use the defaults". An empty axis or

@@ -7,11 +7,13 @@
 //   bench_medial_axis [--sizes 10000,100000,1000000] [--shapes sphere,box,salt_can]
 //                     [--point-set poles|voronoi] [--min-angle 120] [--medial-angle 45]
 //                     [--sequential] [--parallel-delaunay] [--density-only] [--no-density]
+//                     [--union] [--joggle 1e-8]
 // Columns: candidate balls after each stage (merged coincident centres, the medial condition of
-// the Voronoi vertices, the object angle, the inside test, the radius floor, the scale axis), the
-// stage wall times [s], the process CPU time of compute_medial_axis() (all threads) [s] and the peak
-// RSS of the case [MiB]. Timings on the shared 2-core machine are
-// only comparable within one run.
+// the Voronoi vertices, the object angle, the inside test, the final count after the radius floor
+// and the scale axis, the union of balls with --union), the wall times w_* of the stages
+// (Delaunay, poles/merge, filters, total) [s], the process CPU times c_* of the same stages (all
+// threads; less distorted by other load) [s] and the peak RSS of the case [MiB] (includes building
+// the samples). Timings on the shared 2-core machine are only comparable within one run.
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -110,17 +112,15 @@ mg::SurfaceSamples paper_samples(const mg::PaperObject& obj, std::size_t n, cons
 
 void print_case(const std::string& shape, const mg::SurfaceSamples& s, const mg::MeshQuery* mesh,
                 const mg::MedialAxisOptions& o) {
-  timespec c0{}, c1{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
   const mg::MedialAxisResult r = mg::compute_medial_axis(s, mesh, o);
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
-  const double cpu = static_cast<double>(c1.tv_sec - c0.tv_sec) + 1e-9 * static_cast<double>(c1.tv_nsec - c0.tv_nsec);
   const mg::MedialAxisStats& st = r.stats;
-  std::printf("%-14s %9zu %8.2e %5s %8zu %9zu %9zu %8zu %8zu %8zu %8zu %8zu %7.2f %7.2f %7.2f %7.2f %7.2f %8.0f  %s\n",
+  std::printf("%-9s %8zu %8.2e %4s %8zu %8zu %8zu %7zu %7zu %7zu %7zu %8zu | %6.2f %6.2f %6.2f %6.2f | %6.2f "
+              "%6.2f %6.2f %6.2f %7.0f  %s\n",
               shape.c_str(), s.size(), s.resolution, mesh ? "yes" : "no", st.poles, st.candidates,
-              st.after_merge, st.after_medial_angle, st.after_object_angle, st.after_inside, st.after_radius_floor,
-              st.after_scale_axis, st.delaunay_seconds, st.poles_seconds, st.filter_seconds,
-              st.total_seconds, cpu, peak_rss_mib(), r.status.ok() ? "ok" : r.status.to_string().c_str());
+              st.after_merge, st.after_medial_angle, st.after_object_angle, st.after_inside,
+              st.after_scale_axis, st.union_balls, st.delaunay_seconds, st.poles_seconds, st.filter_seconds,
+              st.total_seconds, st.delaunay_cpu_seconds, st.poles_cpu_seconds, st.filter_cpu_seconds,
+              st.total_cpu_seconds, peak_rss_mib(), r.status.ok() ? "ok" : r.status.to_string().c_str());
   std::fflush(stdout);
 }
 
@@ -217,6 +217,10 @@ int main(int argc, char** argv) {
   app.add_flag("--sequential", sequential, "Single-threaded Delaunay and filters");
   bool parallel_delaunay = false;
   app.add_flag("--parallel-delaunay", parallel_delaunay, "CGAL's parallel Delaunay insertion (lock grid)");
+  bool keep_union = false;
+  app.add_flag("--union", keep_union, "Also validate the balls the object-angle filter drops (union_of_balls)");
+  double joggle = mg::MedialAxisOptions().joggle;
+  app.add_option("--joggle", joggle, "Delaunay input joggle relative to rho (0: off)");
   app.add_flag("--density-only", density_only, "Only the per-slice density of the paper objects");
   app.add_flag("--no-density", no_density, "Skip the per-slice density table");
   CLI11_PARSE(app, argc, argv);
@@ -227,12 +231,14 @@ int main(int argc, char** argv) {
   o.min_object_angle = min_angle_deg * kPi / 180.0;
   o.min_medial_angle = medial_angle_deg * kPi / 180.0;
   o.point_set = point_set == "voronoi" ? mg::MedialPointSet::kVoronoiVertices : mg::MedialPointSet::kPoles;
+  o.keep_union_of_balls = keep_union;
+  o.joggle = joggle;
 
   if (!density_only) {
-    std::printf("%-14s %9s %8s %5s %8s %9s %9s %8s %8s %8s %8s %8s %7s %7s %7s %7s %7s %8s\n", "shape",
-                "samples", "rho[m]", "mesh", "poles", "candid.", "merged", "medial", "angle", "inside",
-                "floor", "scale",
-                "t_del", "t_pole", "t_filt", "t_total", "cpu_s", "peakMiB");
+    std::printf("%-9s %8s %8s %4s %8s %8s %8s %7s %7s %7s %7s %8s | %6s %6s %6s %6s | %6s %6s %6s %6s %7s\n",
+                "shape", "samples", "rho[m]", "mesh", "poles", "candid.", "merged", "medial", "angle",
+                "inside", "final", "union", "w_del", "w_pole", "w_filt", "w_tot", "c_del", "c_pole", "c_filt",
+                "c_tot", "peakMiB");
     for (const std::string& shape : shapes)
       for (std::size_t n : sizes)
         in_child([&] {

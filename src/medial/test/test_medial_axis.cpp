@@ -331,6 +331,53 @@ TEST(MedialAxisDegenerate, BadOptionsThrow) {
   o = MedialAxisOptions();
   o.min_medial_angle = 4.0;  // > pi
   EXPECT_THROW(compute_medial_axis(s, nullptr, o), std::invalid_argument);
+  o = MedialAxisOptions();
+  o.joggle = -1e-9;
+  EXPECT_THROW(compute_medial_axis(s, nullptr, o), std::invalid_argument);
+  o.joggle = 0.01;
+  EXPECT_THROW(compute_medial_axis(s, nullptr, o), std::invalid_argument);
+}
+
+// Without the joggle (exact predicates on the degenerate samples) the known answers are the same.
+TEST(MedialAxis, UnjoggledDelaunayGivesTheSameKnownAnswers) {
+  const double r = 0.05, rho = 0.005;
+  const Eigen::Vector3d c(0.01, -0.02, 0.3);
+  const SurfaceSamples s = test_shapes::sphere(r, rho, c);
+  MedialAxisOptions o = sequential_options();
+  o.joggle = 0.0;
+  const MedialAxisResult res = compute_medial_axis(s, nullptr, o);
+  ASSERT_TRUE(res.status.ok()) << res.status.to_string();
+  ASSERT_GT(res.axis.size(), 0u);
+  for (std::size_t i = 0; i < res.axis.size(); ++i) {
+    EXPECT_LE((res.axis.centers[i] - c).norm(), 0.1 * r);
+    EXPECT_NEAR(res.axis.radii[i], r, 0.05 * r);
+  }
+  const SurfaceSamples b = test_shapes::box(0.08, 0.06, 0.20, rho);
+  const MedialAxisResult joggled = compute_medial_axis(b, nullptr, sequential_options());
+  const MedialAxisResult exact = compute_medial_axis(b, nullptr, o);
+  ASSERT_TRUE(joggled.status.ok());
+  ASSERT_TRUE(exact.status.ok());
+  EXPECT_EQ(joggled.stats.delaunay_vertices, exact.stats.delaunay_vertices);
+  for (const MedialAxis* axis : {&joggled.axis, &exact.axis})
+    for (std::size_t i = 0; i < axis->size(); ++i)
+      EXPECT_LE(axis->radii[i], (Eigen::Vector3d(0.04, 0.03, 0.10) - axis->centers[i].cwiseAbs()).minCoeff() + 1e-4);
+  // Same central sheet size within 5 %.
+  EXPECT_NEAR(static_cast<double>(joggled.axis.size()), static_cast<double>(exact.axis.size()),
+              0.05 * static_cast<double>(exact.axis.size()));
+}
+
+// Without a mesh or filter the union of balls equals the axis.
+TEST(MedialAxis, UnionOfBallsEqualsTheAxisWithoutFilters) {
+  const SurfaceSamples s = test_shapes::cylinder(0.03, 0.12, 0.005);
+  MedialAxisOptions o = sequential_options();
+  o.min_object_angle = 0.0;
+  o.keep_union_of_balls = true;
+  const MedialAxisResult res = compute_medial_axis(s, nullptr, o);
+  ASSERT_TRUE(res.status.ok());
+  EXPECT_EQ(res.union_of_balls.centers, res.axis.centers);
+  EXPECT_EQ(res.union_of_balls.radii, res.axis.radii);
+  EXPECT_EQ(res.union_of_balls.object_angles, res.axis.object_angles);
+  EXPECT_EQ(res.stats.union_balls, res.axis.size());
 }
 
 TEST(Reconstruction, KnownAnswersWithoutMesh) {

@@ -168,17 +168,18 @@ TEST(MedialAxisMesh, MedialConditionKeepsOnlyTheAxisOfTheSaltCan) {
   EXPECT_GT(off_axis(0.0), 10u);
 }
 
-// Reconstruction check: every sample within 2 rho of a ball's surface, no ball poking out by more
-// than rho. `all_balls`: the union of all validated balls (object-angle filter off, the medial
-// condition on); else the default options (Przybylski's 120° object-angle filter too).
-void expect_reconstruction(const std::string& name, const MeshQuery& q, double rho,
-                           bool all_balls = true) {
+// Reconstruction check on the union of balls (MedialAxisResult::union_of_balls) computed with the
+// default options (Przybylski's 120° object-angle filter on, so `axis` is the filtered subset the
+// slice analysis uses): every sample within 2 rho of a ball's surface, no ball poking out of the
+// mesh by more than rho.
+void expect_reconstruction(const std::string& name, const MeshQuery& q, double rho) {
   const SurfaceSamples s = sample(q, rho);
   MedialAxisOptions o;
-  if (all_balls) o.min_object_angle = 0.0;
+  o.keep_union_of_balls = true;
   const MedialAxisResult res = compute_medial_axis(s, &q, o);
   ASSERT_TRUE(res.status.ok()) << name << ": " << res.status.to_string();
-  const ReconstructionReport rep = check_reconstruction(res.axis, s, &q);
+  ASSERT_GE(res.union_of_balls.size(), res.axis.size()) << name;
+  const ReconstructionReport rep = check_reconstruction(res.union_of_balls, s, &q);
   EXPECT_TRUE(rep.ok) << name << ": worst gap " << rep.worst_sample_gap << " m at sample "
                       << s.points[rep.worst_sample].transpose() << " (" << rep.samples_beyond
                       << " beyond 2 rho), worst protrusion " << rep.worst_protrusion << " m ("
@@ -195,7 +196,8 @@ TEST(MedialAxisReconstruction, PaperObjects) {
   }
 }
 
-TEST(MedialAxisReconstruction, YcbScans) {
+// The real scans of ../shared/objects/ycb (copied unchanged to test/data/ycb).
+TEST(MedialAxisReconstruction, RealScans) {
   for (const char* file : {"ycb_003_cracker_box.obj", "ycb_005_tomato_soup_can.obj", "ycb_024_bowl.obj",
                            "ycb_025_mug.obj"}) {
     LoadedObject obj;
@@ -209,33 +211,46 @@ TEST(MedialAxisReconstruction, YcbScans) {
   }
 }
 
-// With the default filters the 120° object-angle filter drops the balls of the sheets that bisect
-// 90° edges (object angle 90°), so the union cannot reach into a box's edges and corners (by
-// design: Przybylski's union of balls is a simplification). Objects without such edges pass.
-// Measured worst gaps at the defaults: salt can 1.5 rho, detergent 1.4, spray 1.2, prism 0.5, cup
-// 0.65, pitcher 0.6, salad bowl 1.0; bread box 2.7 rho (16 samples at its edges beyond 2 rho).
-TEST(MedialAxisReconstruction, PaperObjectsWithDefaultFilters) {
-  for (const std::string& name : paper_object_names()) {
-    if (name == "bread_box") continue;  // 90° edges: see BoxEdgesWithDefaultFilters
-    const PaperObject obj = paper_object(name);
-    const MeshQuery q(obj.mesh);
-    expect_reconstruction(name, q, obj.resolution, false);
+// The union holds the filtered axis (same balls) and the balls the filter dropped, with their
+// object angles; it reaches into the box's edges where the filtered axis cannot.
+TEST(MedialAxisReconstruction, BoxUnionContainsTheAxisAndCoversTheEdges) {
+  const Eigen::Vector3d size(0.08, 0.06, 0.20);
+  const double rho = 0.005;
+  const MeshQuery q(box_mesh(size));
+  const SurfaceSamples s = sample(q, rho);
+  MedialAxisOptions o;
+  o.keep_union_of_balls = true;
+  const MedialAxisResult res = compute_medial_axis(s, &q, o);
+  ASSERT_TRUE(res.status.ok()) << res.status.to_string();
+  const MedialAxis& u = res.union_of_balls;
+  EXPECT_EQ(u.size(), res.stats.union_balls);
+  EXPECT_EQ(u.radii.size(), u.size());
+  EXPECT_EQ(u.object_angles.size(), u.size());
+  EXPECT_GT(u.size(), res.axis.size());
+  // Every axis ball is a union ball (the union keeps the order of the axis).
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < res.axis.size(); ++i) {
+    while (j < u.size() && !(u.centers[j] == res.axis.centers[i])) ++j;
+    ASSERT_LT(j, u.size()) << "axis ball " << i << " missing from the union";
+    EXPECT_EQ(u.radii[j], res.axis.radii[i]);
   }
+  std::size_t below = 0;
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    EXPECT_LE(u.radii[i], 0.03 + 1e-9);
+    EXPECT_TRUE((u.centers[i].cwiseAbs().array() < (size / 2).array()).all()) << u.centers[i].transpose();
+    below += u.object_angles[i] < o.min_object_angle ? 1 : 0;
+  }
+  EXPECT_EQ(below, u.size() - res.axis.size());
+  EXPECT_TRUE(check_reconstruction(u, s, &q).ok);
+  EXPECT_FALSE(check_reconstruction(res.axis, s, &q).ok);
+  // Off by default: no union.
+  EXPECT_EQ(compute_medial_axis(s, &q).union_of_balls.size(), 0u);
 }
 
-// Scans without 90° edges pass with the default filters (measured: mug 0.7 rho, bowl 0.8 rho; only
-// the mug is run here, each scan costs about 10 s of open-mesh inside tests); the cracker box
-// (7.7 rho) and the soup can's rims (2.7 rho) fail as the box below explains.
-TEST(MedialAxisReconstruction, YcbMugWithDefaultFilters) {
-  for (const char* file : {"ycb_025_mug.obj"}) {
-    LoadedObject obj;
-    const Status st = load_object(std::string(MEDIAL_GRASP_TEST_DATA_DIR) + "/ycb/" + file, &obj);
-    ASSERT_TRUE(st.ok()) << st.to_string();
-    const MeshQuery q(obj.mesh);
-    expect_reconstruction(file, q, 0.003, false);
-  }
-}
-
+// Why the reconstruction check runs on the union: the filtered axis alone cannot cover 90° edges.
+// Measured worst gaps of the filtered axis at the defaults: salt can 1.5 rho, detergent 1.4, spray
+// 1.2, prism 0.5, cup 0.65, pitcher 0.6, salad bowl 1.0, bread box 2.7 rho; YCB mug 0.7, bowl 0.8,
+// cracker box 7.7, soup can rims 2.7.
 // Known answer for a box 8 x 6 x 20 cm with the default 120° filter: only balls touching two
 // opposite faces survive (r = 3 cm, centres on the rectangle |x| <= 1 cm, y = 0, |z| <= 7 cm), so
 // a corner is sqrt(3 * 3^2) - 3 = 2.2 cm from the union; every sample beyond 2 rho lies near an
