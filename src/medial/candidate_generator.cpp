@@ -38,6 +38,10 @@ struct Proto {
   std::vector<int> clusters;
   /// Rim grasp: the width is the local wall thickness.
   bool local_width = false;
+  /// Half thickness of the slab the structure was sliced from, along the slicing axis [m]: the
+  /// width is the largest over the lines through width_point and width_point +- width_slab (a
+  /// line exactly in a face plane, e.g. the top slice of a rim, sees no hit).
+  Eigen::Vector3d width_slab = Eigen::Vector3d::Zero();
 };
 
 double wrap_angle(double a) {
@@ -132,6 +136,7 @@ class Generator {
     p.slice = s < 0 ? -1 : analysis_.slices[s].index;
     p.clusters = std::move(clusters);
     p.local_width = local_width;
+    p.width_slab = 0.25 * frame_.spacing * frame_.axis;
     protos_.push_back(std::move(p));
   }
 
@@ -310,20 +315,21 @@ class Generator {
     }
   }
 
-  /// Axis through the CoGs of same-class clusters in adjacent planes (heuristics 3, 4, 6).
+  /// Axis through the centres (Cluster::center: the fitted ring centre of a circle, else the CoG)
+  /// of same-class clusters in adjacent planes (heuristics 3, 4, 6).
   Eigen::Vector3d structure_axis(int s, int c, int window, const Eigen::Vector3d& hint) const {
     const Cluster& cl = analysis_.slices[s].clusters[c];
     const SliceStructure kind = cl.structure;
-    std::vector<Eigen::Vector3d> pts{at(s, cl.cog)};
+    std::vector<Eigen::Vector3d> pts{at(s, cl.center)};
     for_neighbors(s, window, [&](int n) {
       double best = std::numeric_limits<double>::infinity();
       Eigen::Vector3d best_point = Eigen::Vector3d::Zero();
       for (const Cluster& other : analysis_.slices[n].clusters) {
         if (other.structure != kind) continue;
-        const double d = (other.cog - cl.cog).norm();
+        const double d = (other.center - cl.center).norm();
         if (d <= match_ && d < best) {
           best = d;
-          best_point = at(n, other.cog);
+          best_point = at(n, other.center);
         }
       }
       if (std::isfinite(best)) pts.push_back(best_point);
@@ -331,9 +337,10 @@ class Generator {
     return fit_axis(pts, hint);
   }
 
-  /// The cluster point whose direction from the CoG is closest to `w` (3-D, on the slice).
+  /// The cluster point whose direction from the cluster's centre (Cluster::center) is closest to
+  /// `w` (3-D, on the slice).
   Eigen::Vector3d ring_point(int s, const Cluster& cl, const Eigen::Vector3d& w) const {
-    const Eigen::Vector3d center = at(s, cl.cog);
+    const Eigen::Vector3d center = at(s, cl.center);
     double best = -2.0;
     Eigen::Vector3d best_point = center;
     for (const auto& q : cl.points) {
@@ -361,7 +368,9 @@ class Generator {
   void axis_structure(int s, int c, Heuristic h) {
     const Cluster& cl = analysis_.slices[s].clusters[c];
     const Eigen::Vector3d axis = structure_axis(s, c, o_.adjacent_planes, frame_.axis);
-    const Eigen::Vector3d center = at(s, cl.cog);
+    // Heuristic 7 measures the width through the structure's centre on its axis (the diameter of
+    // a ring), not through its possibly off-centre CoG.
+    const Eigen::Vector3d center = at(s, cl.center);
     Eigen::Vector3d e1, e2;
     perpendicular_basis(axis, &e1, &e2);
     const int n = std::max(o_.axis_azimuths, 0);
@@ -482,7 +491,7 @@ class Generator {
         any = true;
         Eigen::Vector3d axis = structure_axis(s, static_cast<int>(c), o_.adjacent_planes, outward);
         const Eigen::Vector3d approach = -axis;
-        const Eigen::Vector3d center = at(s, cl.cog);
+        const Eigen::Vector3d center = at(s, cl.center);
         const std::vector<int> ids{static_cast<int>(c)};
         if (cl.structure == SliceStructure::kCircle && end_is_open(center, axis)) {
           Eigen::Vector3d e1, e2;
@@ -579,8 +588,11 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
     out->generated += d_back->size();
     if (o.size_filter && mesh != nullptr) {
       const Eigen::Vector3d f = finger_direction(p.approach, p.roll);
-      const double width = object_width(*mesh, p.local_width ? p.target : p.width_point, f,
-                                        p.local_width);
+      double width = object_width(*mesh, p.local_width ? p.target : p.width_point, f, p.local_width);
+      if (!p.local_width) {
+        width = std::max({width, object_width(*mesh, p.width_point + p.width_slab, f),
+                          object_width(*mesh, p.width_point - p.width_slab, f)});
+      }
       if (width > hand.largest_ball_diameter) {
         out->filtered_by_size += d_back->size();
         continue;

@@ -13,6 +13,7 @@
 #include <string>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
 
@@ -177,7 +178,70 @@ Components cut_mst(const std::vector<Eigen::Vector2d>& points,
   return out;
 }
 
+/// Kasa fit on the points with `use` set: returns false when singular.
+bool kasa_fit(const std::vector<Eigen::Vector2d>& pts, const std::vector<char>& use,
+              Eigen::Vector2d* center, double* radius) {
+  // Minimises sum (x^2 + y^2 + D x + E y + F)^2 in coordinates relative to the mean.
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (use[i]) {
+      mean += pts[i];
+      ++n;
+    }
+  }
+  if (n < 3) return false;
+  mean /= n;
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (!use[i]) continue;
+    const Eigen::Vector2d q = pts[i] - mean;
+    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
+    a += row * row.transpose();
+    b -= row * q.squaredNorm();
+  }
+  Eigen::FullPivLU<Eigen::Matrix3d> lu(a);
+  if (lu.rank() < 3) return false;
+  const Eigen::Vector3d x = lu.solve(b);
+  const Eigen::Vector2d c(-x(0) / 2.0, -x(1) / 2.0);
+  const double r2 = c.squaredNorm() - x(2);
+  if (!c.allFinite() || !(r2 > 0.0)) return false;
+  *center = mean + c;
+  *radius = std::sqrt(r2);
+  return true;
+}
+
 }  // namespace
+
+Eigen::Vector2d fit_ring_center(const std::vector<Eigen::Vector2d>& points, double inlier_band) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : points) mean += p;
+  if (points.empty()) return mean;
+  mean /= static_cast<double>(points.size());
+  std::vector<char> use(points.size(), 1);
+  Eigen::Vector2d center;
+  double radius = 0.0;
+  if (!kasa_fit(points, use, &center, &radius)) return mean;
+  // Trimmed refits: keep the points within max(inlier_band, 2 x median residual) of the previous
+  // circle, so a stub that drags the first fit far off is peeled away over a few passes.
+  std::vector<double> residual(points.size());
+  for (int pass = 0; pass < 6; ++pass) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      residual[i] = std::abs((points[i] - center).norm() - radius);
+    }
+    std::vector<double> sorted = residual;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double band = std::max(inlier_band, 2.0 * sorted[sorted.size() / 2]);
+    for (std::size_t i = 0; i < points.size(); ++i) use[i] = residual[i] <= band;
+    Eigen::Vector2d refit;
+    double refit_radius = 0.0;
+    if (!kasa_fit(points, use, &refit, &refit_radius)) break;
+    center = refit;
+    radius = refit_radius;
+  }
+  return center;
+}
 
 const char* slice_structure_name(SliceStructure structure) {
   switch (structure) {
@@ -388,6 +452,19 @@ Cluster analyze_cluster(const std::vector<Eigen::Vector2d>& points,
     for (const auto& p : points) extent = std::max(extent, (p - c.cog).norm());
     if (extent < d_thresh) c.structure = SliceStructure::kSymmetryAxisElement;
   }
+  if (c.structure == SliceStructure::kUnclassified && branches == 0 && nb > options.k2 && h >= 3) {
+    double extent = 0.0;
+    for (const auto& p : points) extent = std::max(extent, (p - c.cog).norm());
+    double perimeter = 0.0;
+    for (int i = 0; i < h; ++i) perimeter += (points[c.hull[(i + 1) % h]] - points[c.hull[i]]).norm();
+    const double quotient = perimeter > 0.0 ? 4.0 * M_PI * c.hull_area / (perimeter * perimeter) : 0.0;
+    if (extent < d_thresh && quotient >= options.round_hull_quotient) {
+      c.structure = SliceStructure::kSymmetryAxisElement;
+    }
+  }
+  c.center = c.structure == SliceStructure::kCircle
+                 ? fit_ring_center(points, options.ring_inlier_factor * rho)
+                 : c.cog;
   return c;
 }
 

@@ -28,8 +28,10 @@ struct CandidateGeneratorOptions {
   bool two_clusters = true;
   bool top_bottom = true;
   /// Heuristic 7 (§II-D.7): drop candidates whose width perpendicular to the approach (along the
-  /// finger direction, by ray casting through Pt) exceeds HandSpec::largest_ball_diameter. Needs a
-  /// mesh; without one nothing is filtered.
+  /// finger direction, by ray casting through Pt, or through the structure's centre for rings and
+  /// axis-aligned top grasps, the largest of the lines at that point and +- a quarter slice spacing
+  /// along the slicing axis) exceeds HandSpec::largest_ball_diameter. Needs a mesh; without one
+  /// nothing is filtered.
   bool size_filter = true;
 
   /// d_back values each (Pd, Pt, Pr, Pp) is expanded with [m] (paper §III: 0 and 2.5 cm).

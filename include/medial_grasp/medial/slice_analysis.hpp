@@ -69,6 +69,14 @@ struct SliceAnalysisOptions {
   /// A chain without branching vertices at least this many rho long is treated as a preference
   /// direction with its two ends as v1, v2 (an open case of the paper; 0 disables).
   double chain_preference_factor = 5.0;
+  /// Cluster::center of a circle: points farther than ring_inlier_factor * rho from the fitted
+  /// circle are left out of the refits (default 1: handle stubs and inward twigs; the medial points
+  /// of a vessel's wall lie within a few mm of its mid-surface).
+  double ring_inlier_factor = 1.0;
+  /// Rule 7b of analyze_cluster(): smallest isoperimetric quotient 4 pi A / P^2 of the hull of a
+  /// branchless compact cluster with more than k2 boundary points that makes it a symmetry-axis
+  /// element (circle 1, square 0.785, 2:1 rectangle 0.70, segment 0). Default 0.8; > 1 disables.
+  double round_hull_quotient = 0.8;
 };
 
 /// A spike of a tree-like cluster: the MST path from an end vertex to a branching vertex.
@@ -98,6 +106,14 @@ struct Cluster {
   double hull_area = 0.0;
   /// Centre of gravity (mean of the points).
   Eigen::Vector2d cog = Eigen::Vector2d::Zero();
+  /// Reference centre of the structure: for a circle the centre of a least-squares circle fitted
+  /// to its points (see fit_ring_center()), otherwise the CoG. The paper's heuristics 4 and 6 take
+  /// the axis through the "mean coordinates" of the rings, which for a uniformly sampled ring is its
+  /// centre; but the Voronoi vertices are not spread evenly round a ring, and a handle stub joined to
+  /// the ring drags the mean out by up to 1.5 cm (pitcher, salad bowl, measured 2026-12-18), which
+  /// tilted the fitted axis by up to 25 degrees and let the size filter measure chords instead of
+  /// the diameter.
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
   /// d_min(M(c), CoG(c)) [m].
   double d_min_cog = 0.0;
   /// Mean distance of the hull corners from the CoG [m].
@@ -164,6 +180,12 @@ struct SliceAnalysis {
 /// std::invalid_argument.
 std::vector<std::pair<int, int>> euclidean_mst_2d(const std::vector<Eigen::Vector2d>& points);
 
+/// Centre of the circle best fitting `points` (algebraic least squares, Kasa), refitted six times
+/// on the points whose distance from the previous circle is within max(`inlier_band` [m], twice
+/// the median distance), so spurs and stubs joined to a ring pull it little. Falls back to the mean for fewer than 3 points or a
+/// degenerate (collinear) fit; throws nothing.
+Eigen::Vector2d fit_ring_center(const std::vector<Eigen::Vector2d>& points, double inlier_band);
+
 /// Computes every measure of one cluster from its points and its MST (local indices) and
 /// classifies it (paper §II-C.2). Rules, in this order:
 ///  1. hollow (d_min > d_thresh, or d_min > d_thresh_relative * hull_radius) and |B| > k1: circle;
@@ -176,6 +198,11 @@ std::vector<std::pair<int, int>> euclidean_mst_2d(const std::vector<Eigen::Vecto
 ///     direction with the chain's ends (open case: a straight sheet, e.g. an elliptic profile);
 ///  7. otherwise a hull area < k3 with every point within d_thresh of the CoG (a dense blob with
 ///     |B| >= k2, open case): symmetry-axis element;
+///  7b. otherwise no branching vertex, |B| > k2, every point within d_thresh of the CoG and a
+///     round hull (isoperimetric quotient 4 pi A / P^2 >= round_hull_quotient): symmetry-axis
+///     element (open case: the paper motivates k2 with "structures with more than 10 such vertices
+///     ... suggest the presence of a symmetry axis"; e.g. the salt can's slices near its ends,
+///     where the end cones of a cylinder's medial axis are 1-2 cm rings round the axis);
 ///  8. anything else (three or more branching vertices, short wide blobs): unclassified.
 /// Throws std::invalid_argument on an edge index out of range or rho <= 0.
 Cluster analyze_cluster(const std::vector<Eigen::Vector2d>& points,

@@ -283,6 +283,46 @@ TEST(CandidateGenerator, CirclesAndRimOnAnOpenCup) {
   EXPECT_EQ(bottom, 4u * 2 * 2 * 2);
 }
 
+TEST(CandidateGenerator, RingsUseTheirFittedCentreForAxisAndWidth) {
+  // A 12 cm open vessel whose ring points are denser on one side, a different side in every plane
+  // (as the Voronoi vertices of real rings are): each ring's CoG is 1.3 cm off the axis. The axis
+  // through the fitted ring centres stays vertical, so every ring approach is horizontal, and the
+  // width through the axis is the 12 cm diameter: wider than the 10 cm ball, every ring candidate
+  // is dropped (through the CoG, tilted chords of 2-9 cm passed before).
+  const MeshQuery query(
+      ts::revolve({{0, 0}, {0.06, 0}, {0.06, 0.10}, {0.055, 0.10}, {0.055, 0.005}, {0, 0.005}}, 96));
+  MedialAxis axis;
+  for (int k = 1; k <= 9; ++k) {
+    auto add = [&](double a) {
+      axis.centers.emplace_back(0.0575 * std::cos(a), 0.0575 * std::sin(a), 0.01 * k);
+      axis.radii.push_back(0.0025);
+      axis.object_angles.push_back(M_PI);
+    };
+    for (int i = 0; i < 48; ++i) add(2 * M_PI * i / 48);
+    for (int i = 0; i < 48; ++i) add(k * M_PI / 2 + M_PI * (i + 0.5) / 48 - M_PI / 2);
+  }
+  const SliceAnalysis analysis = analyze_slices(axis, slicing());
+  ASSERT_EQ(analysis.slices.size(), 9u);
+  for (const auto& s : analysis.slices) {
+    ASSERT_EQ(s.clusters.size(), 1u);
+    ASSERT_EQ(s.clusters[0].structure, SliceStructure::kCircle);
+    EXPECT_GT(s.clusters[0].cog.norm(), 0.01);
+    EXPECT_LT(s.clusters[0].center.norm(), 1e-6);
+  }
+  CandidateGeneratorOptions o = one_roll();
+  o.size_filter = false;
+  const CandidateSet unfiltered = generate_candidates(axis, analysis, hand(), &query, o);
+  ASSERT_EQ(count(unfiltered, Heuristic::kCircle), 9u * 16 * 2 * 2);
+  for (const auto& c : unfiltered.candidates) {
+    if (c.heuristic == Heuristic::kCircle) {
+      EXPECT_LT(std::abs(c.approach_O.z()), 1e-6) << c.id;
+    }
+  }
+  const CandidateSet filtered = generate_candidates(axis, analysis, hand(), &query, one_roll());
+  EXPECT_EQ(count(filtered, Heuristic::kCircle), 0u);
+  EXPECT_EQ(filtered.filtered_by_size, unfiltered.candidates.size() - filtered.candidates.size());
+}
+
 TEST(CandidateGenerator, TwoClustersHandleAndTwoRods) {
   // Cup with a separate rod (a handle 9.25 cm from the axis): the rod's clusters are much smaller
   // than the ring's, so it only gets approaches from the rod towards the cup (with the handle's

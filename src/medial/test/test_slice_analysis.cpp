@@ -100,8 +100,58 @@ TEST(SliceAnalysis, SmallRingNeedsTheRelativeHollownessRule) {
   // A cup-sized ring (radius 4 cm < d_thresh = 5 cm): a circle only with d_thresh_relative.
   auto o = options();
   EXPECT_EQ(analyze_slice_points(ring(0.04, 60), o)[0].structure, SliceStructure::kCircle);
-  o.d_thresh_relative = 0.0;  // the paper's rule alone: not hollow, no branching -> unclassified
+  o.d_thresh_relative = 0.0;  // not hollow, no branching: rule 7b's round blob -> symmetry axis
+  EXPECT_EQ(analyze_slice_points(ring(0.04, 60), o)[0].structure,
+            SliceStructure::kSymmetryAxisElement);
+  o.round_hull_quotient = 2.0;  // the paper's rules alone: matches none -> unclassified
   EXPECT_EQ(analyze_slice_points(ring(0.04, 60), o)[0].structure, SliceStructure::kUnclassified);
+}
+
+TEST(SliceAnalysis, SmallRoundClusterWithManyHullPointsIsSymmetryAxisElement) {
+  // The end cone of a cylinder's medial axis: a 1.2 cm ring round the axis with a point on the
+  // axis (not hollow), |B| = 57 > k2, hull 4.5 cm^2 > k3 (the salt can's slice z = 0.03).
+  Points pts = ring(0.012, 57);
+  pts.emplace_back(0.0, 0.0);
+  const auto round = analyze_slice_points(pts, options());
+  ASSERT_EQ(round.size(), 1u);
+  EXPECT_GT(round[0].boundary.size(), 10u);
+  EXPECT_GT(round[0].hull_area, 1e-4);
+  EXPECT_EQ(round[0].structure, SliceStructure::kSymmetryAxisElement);
+  // An elongated ring (4.5 x 1.2 cm, isoperimetric quotient about 0.57) has as many hull points but
+  // no symmetry axis: it stays unclassified.
+  Points oval;
+  for (int i = 0; i < 80; ++i) {
+    const double a = 2.0 * M_PI * i / 80;
+    oval.emplace_back(0.045 * std::cos(a), 0.012 * std::sin(a));
+  }
+  oval.emplace_back(0.0, 0.0);
+  const auto elongated = analyze_slice_points(oval, options());
+  ASSERT_EQ(elongated.size(), 1u);
+  EXPECT_GT(elongated[0].boundary.size(), 10u);
+  EXPECT_GT(elongated[0].hull_area, 1e-4);
+  EXPECT_TRUE(elongated[0].branching_vertices.empty());
+  EXPECT_EQ(elongated[0].structure, SliceStructure::kUnclassified);
+}
+
+TEST(SliceAnalysis, RingCentreIgnoresAStubJoinedToTheRing) {
+  // A pitcher-like ring (radius 5 cm about (0.01, -0.02)) with a handle stub joined radially:
+  // the mean is dragged towards the stub, the fitted circle centre is not.
+  const Eigen::Vector2d centre(0.01, -0.02);
+  Points pts = ring(0.05, 100, centre);
+  add_segment(&pts, centre + Eigen::Vector2d(0.052, 0.0), centre + Eigen::Vector2d(0.12, 0.0), 0.002);
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : pts) mean += p;
+  mean /= static_cast<double>(pts.size());
+  EXPECT_GT((mean - centre).norm(), 0.01);
+  EXPECT_LT((fit_ring_center(pts, kRho) - centre).norm(), 1e-3);
+  // Degenerate input falls back to the mean.
+  Points collinear;
+  add_segment(&collinear, {0.0, 0.0}, {0.1, 0.0}, 0.01);
+  EXPECT_LT((fit_ring_center(collinear, kRho) - Eigen::Vector2d(0.05, 0.0)).norm(), 1e-9);
+  // A circle cluster carries its fitted centre.
+  const auto clusters = analyze_slice_points(ring(0.06, 80, centre), options());
+  ASSERT_EQ(clusters[0].structure, SliceStructure::kCircle);
+  EXPECT_LT((clusters[0].center - centre).norm(), 1e-9);
 }
 
 TEST(SliceAnalysis, YShapeIsStarWithThreeSpikes) {

@@ -82,13 +82,40 @@ TEST(SlicePaperObjects, SaltCanMiddleSlicesAreSymmetryAxisElementsOrCircles) {
   EXPECT_GE(central5, 4);
 }
 
+/// Unit object axis (x, y or z) of the mesh's longest bounding-box extent.
+Eigen::Vector3d longest_axis(const TriangleMesh& mesh) {
+  Eigen::Vector3d lo = mesh.vertices.front(), hi = mesh.vertices.front();
+  for (const auto& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  Eigen::Index k = 0;
+  (hi - lo).maxCoeff(&k);
+  return Eigen::Vector3d::Unit(k);
+}
+
 TEST(SlicePaperObjects, BreadBoxSlicesAcrossItsLengthArePreferenceDirections) {
-  // Our bread box is lower (8 cm) than wide (10.8 cm): its main medial sheet is horizontal, so the
-  // preference directions of the paper's Fig. 5b appear in the planes perpendicular to its length.
-  const auto analysis = slices_of("bread_box", Eigen::Vector3d::UnitX());
+  // The paper's bread box shows preference directions (Fig. 5b: the H-shaped MST of a box's
+  // cross-section, two branching vertices) in its middle planes and, at its ends, "a star with ring
+  // structure, followed by planes with ... preference direction" (section II-D.6): the planes cut
+  // across the box's length. Our bread box (0.165 long, 0.108 wide, 0.080 high) lies on its base,
+  // lower than wide, so its support-plane slices are rectangular rings with four diagonal spikes
+  // (four branching vertices, z = 0.01-0.03) and the horizontal central sheet (z = 0.04): none can
+  // be a preference direction. Slicing across its length (its longest axis) gives the H shapes.
+  const Prepared& p = prepared("bread_box");
+  const auto analysis = slices_of("bread_box", longest_axis(p.object.mesh));
+  const int n = static_cast<int>(analysis.slices.size());
+  ASSERT_GE(n, 9);
   std::size_t pref = 0;
   for (const auto& s : analysis.slices) pref += is_one(s, SliceStructure::kPreferenceDirection);
   EXPECT_GT(2 * pref, analysis.slices.size()) << pref << " of " << analysis.slices.size();
+  // The five central planes: each an H with two branching vertices and four spikes.
+  for (int i = n / 2 - 2; i <= n / 2 + 2; ++i) {
+    const Slice& s = analysis.slices[i];
+    ASSERT_TRUE(is_one(s, SliceStructure::kPreferenceDirection)) << "slice " << s.index;
+    EXPECT_EQ(s.clusters[0].branching_vertices.size(), 2u) << "slice " << s.index;
+    EXPECT_EQ(s.clusters[0].spikes.size(), 4u) << "slice " << s.index;
+  }
 }
 
 TEST(SlicePaperObjects, PrismaticBoxSlicesAreThreeSpikeStars) {
@@ -112,29 +139,46 @@ TEST(SlicePaperObjects, RingsOnTheCupBowlAndPitcher) {
   }
 }
 
-// DISABLED: the slices now classify as the paper shows (tests above), but the counts depend on the
-// section II-D heuristics, still being tuned for force closure (issue 10). Measured 2026-12-18 with
-// one wrapping roll per structure: bread box 104 (0.16 of Table I), prismatic box (standing)
-// 1380 (1.03), salt can 1088 (0.51), detergent 1036 (0.52), spray 960 (0.74), cup 1152
-// (0.81), pitcher 368 (0.33: its 10.5 cm rings are wider than the hand's 10 cm ball, heuristic 7
-// drops them), salad bowl 320 (0.63). Run with --gtest_also_run_disabled_tests.
-TEST(SlicePaperObjects, DISABLED_CandidateCountsWithinTwiceTableI) {
-  // Table I (ours): within a factor of 2 at the paper's settings.
+/// Candidate count of the medial planner at the paper's settings (support-plane slicing).
+std::size_t medial_count(const std::string& name) {
   const HandSpec hand = armar3();
-  for (const auto& name : paper_object_names()) {
-    const Prepared& p = prepared(name);
-    MedialPlannerOptions options;
-    options.slicing.rho = p.object.resolution;
-    options.generation.d_back = p.object.d_back;
-    options.generation.handle_d_back = p.object.handle_d_back;
-    options.generation.handle_box_min = p.object.handle_box_min;
-    options.generation.handle_box_max = p.object.handle_box_max;
-    const CandidateSet set = plan_medial_grasps(p.axis, hand, p.query.get(), options);
-    ASSERT_TRUE(set.status.ok()) << name << ": " << set.status.to_string();
-    const double ratio = static_cast<double>(set.candidates.size()) / p.object.paper_medial_candidates;
-    EXPECT_GE(ratio, 0.5) << name << ": " << set.candidates.size();
-    EXPECT_LE(ratio, 2.0) << name << ": " << set.candidates.size();
+  const Prepared& p = prepared(name);
+  MedialPlannerOptions options;
+  options.slicing.rho = p.object.resolution;
+  options.generation.d_back = p.object.d_back;
+  options.generation.handle_d_back = p.object.handle_d_back;
+  options.generation.handle_box_min = p.object.handle_box_min;
+  options.generation.handle_box_max = p.object.handle_box_max;
+  const CandidateSet set = plan_medial_grasps(p.axis, hand, p.query.get(), options);
+  EXPECT_TRUE(set.status.ok()) << name << ": " << set.status.to_string();
+  return set.candidates.size();
+}
+
+void expect_within_twice_table_one(const std::string& name) {
+  const std::size_t count = medial_count(name);
+  const double ratio = static_cast<double>(count) / paper_object(name).paper_medial_candidates;
+  EXPECT_GE(ratio, 0.5) << name << ": " << count;
+  EXPECT_LE(ratio, 2.0) << name << ": " << count;
+}
+
+TEST(SlicePaperObjects, CandidateCountsWithinTwiceTableI) {
+  // Measured 2026-12-18: prismatic box 1376 (1.02 of Table I), salt can 1472 (0.69), detergent
+  // 1308 (0.66), spray 1120 (0.86), cup 1136 (0.80).
+  for (const char* name : {"prismatic_box", "salt_can", "detergent", "spray", "cup"}) {
+    expect_within_twice_table_one(name);
   }
+}
+
+// DISABLED (issue 5, open): measured 2026-12-18 bread box 100 (0.16), pitcher 152 (0.14), salad
+// bowl 128 (0.25). Bread box: lying on its base, its support-plane slices hold no preference
+// direction (see BreadBoxSlicesAcrossItsLengthArePreferenceDirections); sliced across its length
+// the planner gives 436 (0.69). Pitcher (d 0.105 m) and salad bowl (0.18-0.34 m): every side grasp
+// on the body is wider than the hand's 0.10 m ball, so heuristic 7 drops them all as the paper's
+// rule says; left are the handle (heuristic 5, 24) and the rim grasps (heuristic 6, 128). Before
+// the ring centres were fitted, 216 / 192 tilted ring candidates whose width was measured along
+// chords through an off-centre CoG survived the filter. Run with --gtest_also_run_disabled_tests.
+TEST(SlicePaperObjects, DISABLED_CandidateCountsWithinTwiceTableIBreadBoxPitcherBowl) {
+  for (const char* name : {"bread_box", "pitcher", "salad_bowl"}) expect_within_twice_table_one(name);
 }
 
 TEST(SlicePaperObjects, BaselineCountsWithinFifteenPercentOfTableI) {
