@@ -50,8 +50,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", s.to_string().c_str());
     return 2;
   }
-  std::printf("| object | candidates | FC %% | approach ms med/p90 | close ms med/p90 | quality ms med/p90 | total ms med/p90 | CPU ms med/p90 |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("| object | candidates | FC %% | approach ms med/p90 | close ms med/p90 | quality ms med/p90 | total ms med/p90 | CPU ms med/p90 | CPU ms mean |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> all_total, all_cpu;
   std::map<std::size_t, std::vector<double>> quality_by_contacts;
   for (const auto& name : names) {
@@ -61,7 +61,10 @@ int main(int argc, char** argv) {
     sampling.all_crossings = false;
     const SurfaceSamples samples = sample_surface(paper.mesh, sampling);
     GraspObject object(paper.mesh, samples.center_of_mass, samples.max_radius, name);
-    GraspExecutor executor(hand, object);
+    ExecutorOptions executor_options;
+    // GRASP_BENCH_PATCH_TOLERANCE=0 turns contact patches off (compare with builds without them).
+    if (const char* patch = std::getenv("GRASP_BENCH_PATCH_TOLERANCE")) executor_options.patch_tolerance = std::atof(patch);
+    GraspExecutor executor(hand, object, executor_options);
     {
       // Collision back-end comparison on this object: FCL box-mesh distance (OBB-RSS tree) for the
       // index distal link, vs CGAL (perception's MeshQuery AABB tree) closest-point queries at the
@@ -116,10 +119,15 @@ int main(int argc, char** argv) {
     std::vector<double> approach, close, quality, total, cpu;
     std::vector<GraspResult> results;
     int fc = 0;
+    std::vector<double> object_calls, link_calls, triangle_calls;
     for (const auto& c : candidates) {
+      collision_counters() = {};
       const double t0 = thread_cpu_ms();
       const GraspResult r = executor.execute(c);
       cpu.push_back(thread_cpu_ms() - t0);
+      object_calls.push_back(static_cast<double>(collision_counters().object_calls));
+      link_calls.push_back(static_cast<double>(collision_counters().link_calls));
+      triangle_calls.push_back(static_cast<double>(collision_counters().triangle_calls));
       results.push_back(r);
       approach.push_back(r.approach_ms);
       close.push_back(r.close_ms);
@@ -134,7 +142,7 @@ int main(int argc, char** argv) {
       const double p90 = percentile(cpu, 0.9);
       struct Mean {
         double n = 0, cpu = 0, approach = 0, close = 0, quality = 0, approach_steps = 0, close_steps = 0, contacts = 0,
-               contact_found = 0, reused = 0;
+               contact_found = 0, reused = 0, object_calls = 0, link_calls = 0, triangle_calls = 0;
       } slow, rest;
       for (std::size_t i = 0; i < results.size(); ++i) {
         Mean& m = cpu[i] >= p90 ? slow : rest;
@@ -149,24 +157,30 @@ int main(int argc, char** argv) {
         m.contacts += static_cast<double>(r.contacts.size());
         m.contact_found += r.approach_contact ? 1 : 0;
         m.reused += r.candidate.d_back > 0.0 ? 1 : 0;  // the approach is reused for the second d_back
+        m.object_calls += object_calls[i];
+        m.link_calls += link_calls[i];
+        m.triangle_calls += triangle_calls[i];
       }
       for (Mean* m : {&slow, &rest}) {
         const double k = std::max(1.0, m->n);
         std::fprintf(stderr,
                      "  %s %s (%.0f): CPU %.3f ms = approach %.3f + close %.3f + quality %.3f ms; approach steps %.1f, "
-                     "close steps %.1f, contacts %.1f, met the object %.0f %%, second d_back %.0f %%\n",
+                     "close steps %.1f, contacts %.1f, met the object %.0f %%, second d_back %.0f %%; FCL calls link-object %.1f, "
+                     "link-link %.1f, link-triangle %.1f\n",
                      name.c_str(), m == &slow ? "slowest 10%" : "other 90%  ", m->n, m->cpu / k, m->approach / k,
                      m->close / k, m->quality / k, m->approach_steps / k, m->close_steps / k, m->contacts / k,
-                     100.0 * m->contact_found / k, 100.0 * m->reused / k);
+                     100.0 * m->contact_found / k, 100.0 * m->reused / k, m->object_calls / k, m->link_calls / k, m->triangle_calls / k);
       }
     }
     all_total.insert(all_total.end(), total.begin(), total.end());
     all_cpu.insert(all_cpu.end(), cpu.begin(), cpu.end());
-    std::printf("| %s | %zu | %.1f | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f |\n",
+    double cpu_sum = 0.0;
+    for (double v : cpu) cpu_sum += v;
+    std::printf("| %s | %zu | %.1f | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.3f |\n",
                 name.c_str(), candidates.size(), 100.0 * fc / std::max<std::size_t>(1, candidates.size()),
                 percentile(approach, 0.5), percentile(approach, 0.9), percentile(close, 0.5), percentile(close, 0.9),
                 percentile(quality, 0.5), percentile(quality, 0.9), percentile(total, 0.5), percentile(total, 0.9),
-                percentile(cpu, 0.5), percentile(cpu, 0.9));
+                percentile(cpu, 0.5), percentile(cpu, 0.9), cpu_sum / static_cast<double>(std::max<std::size_t>(1, cpu.size())));
     std::fflush(stdout);
   }
   std::printf("\nall objects: total ms median %.3f p90 %.3f; thread CPU ms median %.3f p90 %.3f (goal: <= 2 ms median)\n",

@@ -83,6 +83,10 @@ struct GraspExecutor::Impl {
   std::map<std::string, double> reach_by_preshape;
   std::vector<LinkBound> bounds;  // per link, valid within one run()
   ApproachCache approach_cache;
+  // Closing: per link, the object triangles near it (exact queries over a short list instead of a
+  // tree search; rebuilt when the link has moved too far for the list to be complete).
+  std::vector<LocalTriangles> local;
+  bool use_local = false;
 
   Impl(const HandModel& m, const GraspObject& o, ExecutorOptions opt)
       : model(&m), object(&o), options(std::move(opt)), kinematics(m), collision(m, o) {}
@@ -94,6 +98,7 @@ struct GraspExecutor::Impl {
   double min_object_distance(const std::vector<Eigen::Isometry3d>& X_OL, const Eigen::Vector3d& shift);
   double lower_bound(int link, const Eigen::Isometry3d& X_OL) const;
   LinkProximity query(int link, const Eigen::Isometry3d& X_OL, double cutoff);
+  LinkProximity local_query(int link, const Eigen::Isometry3d& X_OL, double cutoff);
   GraspResult run(const GraspCandidate& candidate, const Eigen::Matrix3d* R_noise,
                   const Eigen::Vector3d* p_noise, double friction);
   Eigen::Matrix3d orientation(const Eigen::Vector3d& approach, double roll) const;
@@ -209,7 +214,7 @@ double GraspExecutor::Impl::lower_bound(int link, const Eigen::Isometry3d& X_OL)
 LinkProximity GraspExecutor::Impl::query(int link, const Eigen::Isometry3d& X_OL, double cutoff) {
   LinkBound& b = bounds[static_cast<std::size_t>(link)];
   const double upper = b.has_points ? (X_OL * b.p_link_L - b.p_object_O).norm() : kInf;
-  LinkProximity p = collision.link_object(link, X_OL, cutoff, upper);
+  LinkProximity p = use_local ? local_query(link, X_OL, cutoff) : collision.link_object(link, X_OL, cutoff, upper);
   b.valid = std::isfinite(p.distance);
   b.distance = p.distance;
   b.X_OL = X_OL;
@@ -219,6 +224,34 @@ LinkProximity GraspExecutor::Impl::query(int link, const Eigen::Isometry3d& X_OL
     b.p_object_O = p.p_object_O;
   }
   return p;
+}
+
+LinkProximity GraspExecutor::Impl::local_query(int link, const Eigen::Isometry3d& X_OL, double cutoff) {
+  // Beyond the object's bounding volumes: no triangle is needed.
+  const double coarse = collision.coarse_bound(link, X_OL);
+  if (coarse > cutoff) {
+    LinkProximity out;
+    out.distance = coarse;
+    return out;
+  }
+  // The list holds every triangle within `radius` of the link at its pose then; every point of the
+  // link has moved at most `moved` since, so unlisted triangles are further than radius - moved.
+  constexpr double kMargin = 0.005;
+  LocalTriangles& L = local[static_cast<std::size_t>(link)];
+  auto moved_since = [&]() {
+    double m = 0.0;
+    for (const auto& c : collision.corners_L(link)) m = std::max(m, (X_OL * c - L.X_OL * c).squaredNorm());
+    return std::sqrt(m);
+  };
+  double moved = L.valid ? moved_since() : kInf;
+  if (!L.valid || moved >= L.radius - cutoff) {
+    collision.gather_triangles(link, X_OL, cutoff + kMargin, &L);
+    moved = 0.0;
+  }
+  LinkProximity p = collision.link_triangles(link, X_OL, L.faces, cutoff);
+  if (p.distance <= L.radius - moved) return p;  // complete: exact (or at least the cutoff)
+  collision.gather_triangles(link, X_OL, cutoff + kMargin, &L);
+  return collision.link_triangles(link, X_OL, L.faces, cutoff);
 }
 
 double GraspExecutor::Impl::min_object_distance(const std::vector<Eigen::Isometry3d>& X_OL,
@@ -429,6 +462,8 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
     std::vector<double> dist_obj(model->links().size(), kInf), dist_static(model->links().size(), kInf),
         dist_moving(model->links().size(), kInf);
     std::vector<char> finger_moving(fingers.size(), 0);
+    local.assign(model->links().size(), LocalTriangles{});
+    use_local = true;
     while (close_steps < options.max_close_iterations) {
       bool any = false;
       for (std::size_t f = 0; f < fingers.size(); ++f) {
@@ -438,8 +473,11 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
       if (!any) break;
       ++close_steps;
       const auto& X = kinematics.link_poses(q, X_OH);
-      const double cutoff = options.max_finger_step * 2.0 + band;
       const double skip_distance = options.max_finger_step + gap;
+      // Distances from the object are exact below the cutoff (local triangle lists); one of at
+      // least skip_distance limits no step, so "at least skip_distance" is all that is needed.
+      const double cutoff = skip_distance;
+      const double link_cutoff = options.max_finger_step * 2.0 + band;
       bool reverted = false;
       for (std::size_t f = 0; f < fingers.size(); ++f) {
         if (!finger_moving[f]) continue;
@@ -452,7 +490,7 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
           dist_static[li] = kInf;
           dist_moving[li] = kInf;
           for (int b : obstacles[li]) {
-            const double d = collision.link_link(link, X[li], b, X[static_cast<std::size_t>(b)], cutoff);
+            const double d = collision.link_link(link, X[li], b, X[static_cast<std::size_t>(b)], link_cutoff);
             const int fb = finger_of_link[static_cast<std::size_t>(b)];
             if (fb >= 0 && finger_moving[static_cast<std::size_t>(fb)]) {
               dist_moving[li] = std::min(dist_moving[li], d);
@@ -528,6 +566,7 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
       }
     }
   }
+  use_local = false;
   result.close_steps = close_steps;
   result.final_joints.assign(q.data(), q.data() + q.size());
   const auto& X = kinematics.link_poses(q, X_OH);
@@ -553,14 +592,25 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
       } else if (dir.norm() > 1e-9 && n.dot(dir) < 0.0) {
         n = -n;
       }
-      bool merged = false;
-      for (auto& c : result.contacts) {
-        if (c.link == model->links()[li].name && (c.position - p.p_object_O).norm() < options.merge_distance) {
-          merged = true;
-          break;
+      auto add_contact = [&](const Eigen::Vector3d& p_object, const Eigen::Vector3d& normal) {
+        for (auto& c : result.contacts) {
+          if (c.link == model->links()[li].name && (c.position - p_object).norm() < options.merge_distance) return;
+        }
+        result.contacts.push_back(Contact{p_object, normal, model->links()[li].name});
+      };
+      add_contact(p.p_object_O, n);
+      // Contact patch: the link's box corners within patch_tolerance of the object touch too (the
+      // corners of a pad lying on a face); normal from the corner to its nearest object point, or
+      // the contact's normal when the corner is closer than 10 um.
+      if (options.patch_tolerance > 0.0) {
+        for (const auto& c : collision.corners_L(link)) {
+          const Eigen::Vector3d c_O = X[li] * c;
+          const LinkProximity q = collision.point_object(c_O, options.patch_tolerance);
+          if (!q.exact || q.distance > options.patch_tolerance) continue;
+          const Eigen::Vector3d d = q.p_object_O - c_O;
+          add_contact(q.p_object_O, d.norm() > 1e-5 ? Eigen::Vector3d(d.normalized()) : n);
         }
       }
-      if (!merged) result.contacts.push_back(Contact{p.p_object_O, n, model->links()[li].name});
     }
   }
   // Support plane.
@@ -591,7 +641,7 @@ GraspExecutor::GraspExecutor(const HandModel& model, const GraspObject& object, 
   const auto& o = options;
   if (!(o.contact_band_min > 0.0) || !(o.contact_band_max > o.contact_band_min) || !(o.coarse_step > 0.0) ||
       !(o.max_finger_step > 0.0) || !(o.start_margin >= 0.0) || !std::isfinite(o.pregrasp_distance) ||
-      !(o.merge_distance >= 0.0) || o.max_approach_iterations < 1 || o.max_close_iterations < 1 ||
+      !(o.merge_distance >= 0.0) || !(o.patch_tolerance >= 0.0) || o.max_approach_iterations < 1 || o.max_close_iterations < 1 ||
       std::abs(o.support_normal.norm() - 1.0) > 1e-6 || !std::isfinite(o.support_offset) ||
       o.robust.samples < 1 || !(o.robust.sigma_position >= 0.0) || !(o.robust.sigma_angle >= 0.0)) {
     std::ostringstream s;

@@ -2,8 +2,10 @@
 // OBB-RSS tree of the object mesh, GJK of FCL's own solver).
 #include "hand_collision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,9 +13,15 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/detail/gjk_solver_indep.h>
 #include <fcl/narrowphase/distance.h>
 
 namespace medial_grasp {
+
+CollisionCounters& collision_counters() {
+  thread_local CollisionCounters counters;
+  return counters;
+}
 
 struct GraspObject::Impl {
   std::string name;
@@ -24,6 +32,13 @@ struct GraspObject::Impl {
   double bounding_radius = 0.0;
   Eigen::Vector3d box_lo, box_hi;  // axis-aligned bounding box of the vertices
   std::vector<Eigen::Vector3d> face_normals;
+  // Per face: bounding sphere (centre of the vertices' box, radius).
+  std::vector<Eigen::Vector3d> face_centers;
+  std::vector<double> face_radii;
+  double max_face_radius = 0.0;
+  // Faces sorted by the x of their centre (a slab search for gather_triangles).
+  std::vector<int> faces_by_x;
+  std::vector<double> sorted_x;
   std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> bvh;
 };
 
@@ -63,7 +78,23 @@ GraspObject::GraspObject(const TriangleMesh& mesh, const Eigen::Vector3d& center
                                   .cross(mesh.vertices[static_cast<std::size_t>(t[2])] - mesh.vertices[static_cast<std::size_t>(t[0])]);
     const double norm = c.norm();
     impl_->face_normals.push_back(norm > 1e-300 ? Eigen::Vector3d(c / norm) : Eigen::Vector3d::Zero());
+    const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d& b = mesh.vertices[static_cast<std::size_t>(t[1])];
+    const Eigen::Vector3d& d = mesh.vertices[static_cast<std::size_t>(t[2])];
+    const Eigen::Vector3d center = 0.5 * (a.cwiseMin(b).cwiseMin(d) + a.cwiseMax(b).cwiseMax(d));
+    impl_->face_centers.push_back(center);
+    impl_->face_radii.push_back(std::max({(a - center).norm(), (b - center).norm(), (d - center).norm()}));
   }
+  for (double r : impl_->face_radii) impl_->max_face_radius = std::max(impl_->max_face_radius, r);
+  impl_->faces_by_x.resize(mesh.faces.size());
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) impl_->faces_by_x[f] = static_cast<int>(f);
+  std::sort(impl_->faces_by_x.begin(), impl_->faces_by_x.end(), [&](int a, int b) {
+    const double xa = impl_->face_centers[static_cast<std::size_t>(a)].x();
+    const double xb = impl_->face_centers[static_cast<std::size_t>(b)].x();
+    return xa < xb || (xa == xb && a < b);
+  });
+  impl_->sorted_x.reserve(mesh.faces.size());
+  for (int f : impl_->faces_by_x) impl_->sorted_x.push_back(impl_->face_centers[static_cast<std::size_t>(f)].x());
   impl_->name = std::move(name);
   impl_->mesh = mesh;
   impl_->center_of_mass = center_of_mass;
@@ -100,6 +131,7 @@ namespace {
 struct Shape {
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
   Eigen::Isometry3d X_LS;
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();  // half extents of the shape's box (shape frame)
 };
 
 struct LinkShapes {
@@ -163,6 +195,7 @@ HandCollision::HandCollision(const HandModel& model, const GraspObject& object)
                                      (c & 4) ? half.z() : -half.z());
         out.corners_L.push_back(s.X_LS * corner);
       }
+      shape.half = half;
       out.shapes.push_back(shape);
     }
     if (!out.corners_L.empty()) {
@@ -234,6 +267,7 @@ LinkProximity HandCollision::link_object(int link, const Eigen::Isometry3d& X_OL
       const fcl::Transform3d X_OS = X_OL * shape.X_LS;
       // Mesh first: FCL 0.7's shape-mesh order returns the nearest points swapped.
       fcl::distance(object.bvh.get(), identity, shape.geometry.get(), X_OS, request, result);
+      ++collision_counters().object_calls;
       if (!(result.min_distance < seed)) {
         out.distance = std::min(out.distance, near ? seed : seed / (1.0 + kRelErr));
         continue;
@@ -254,6 +288,122 @@ LinkProximity HandCollision::link_object(int link, const Eigen::Isometry3d& X_OL
   return out;
 }
 
+void HandCollision::gather_triangles(int link, const Eigen::Isometry3d& X_OL, double radius,
+                                     LocalTriangles* out) const {
+  const LinkShapes& shapes = impl_->links.at(static_cast<std::size_t>(link));
+  const GraspObject::Impl& object = impl_->object->impl();
+  out->valid = true;
+  out->X_OL = X_OL;
+  out->radius = radius;
+  out->faces.clear();
+  if (shapes.shapes.empty()) return;
+  const Eigen::Vector3d c = X_OL * shapes.center_L;
+  // Per shape: the object frame to the shape frame (its box is centred at the origin).
+  thread_local std::vector<std::pair<Eigen::Matrix3d, Eigen::Vector3d>> to_shape;
+  to_shape.clear();
+  for (const auto& shape : shapes.shapes) {
+    const Eigen::Isometry3d X_OS = X_OL * shape.X_LS;
+    const Eigen::Matrix3d R_SO = X_OS.linear().transpose();
+    to_shape.emplace_back(R_SO, -(R_SO * X_OS.translation()));
+  }
+  // Only faces whose centre lies in the slab |x - c.x| <= radius + link radius + largest face radius.
+  const double slab = radius + shapes.radius + object.max_face_radius;
+  const auto first = std::lower_bound(object.sorted_x.begin(), object.sorted_x.end(), c.x() - slab);
+  const auto last = std::upper_bound(first, object.sorted_x.end(), c.x() + slab);
+  for (auto it = first; it != last; ++it) {
+    const auto f = static_cast<std::size_t>(object.faces_by_x[static_cast<std::size_t>(it - object.sorted_x.begin())]);
+    const double reach = radius + shapes.radius + object.face_radii[f];
+    if ((object.face_centers[f] - c).squaredNorm() > reach * reach) continue;
+    // Within `radius` of some shape's box (a superset of the triangles within `radius` of the link).
+    for (std::size_t k = 0; k < to_shape.size(); ++k) {
+      const Eigen::Vector3d p = to_shape[k].first * object.face_centers[f] + to_shape[k].second;
+      const Eigen::Vector3d& h = shapes.shapes[k].half;
+      if ((p - p.cwiseMax(-h).cwiseMin(h)).norm() - object.face_radii[f] <= radius) {
+        out->faces.push_back(static_cast<int>(f));
+        break;
+      }
+    }
+  }
+}
+
+LinkProximity HandCollision::link_triangles(int link, const Eigen::Isometry3d& X_OL, const std::vector<int>& faces,
+                                            double cutoff) const {
+  const LinkShapes& shapes = impl_->links.at(static_cast<std::size_t>(link));
+  const GraspObject::Impl& object = impl_->object->impl();
+  LinkProximity out;
+  out.distance = std::numeric_limits<double>::infinity();
+  if (shapes.shapes.empty()) return out;
+  // FCL's own narrow phase for its mesh-shape leaves (GJK, tolerance as in link_object's request).
+  fcl::detail::GJKSolver_indep<double> solver;
+  solver.gjk_tolerance = impl_->request.distance_tolerance;
+  const auto& vertices = object.mesh.vertices;
+  const fcl::Transform3d identity = fcl::Transform3d::Identity();
+  double best = cutoff;
+  bool found = false;
+  thread_local std::vector<std::pair<double, int>> order;
+  for (const auto& shape : shapes.shapes) {
+    const Eigen::Isometry3d X_OS = X_OL * shape.X_LS;
+    const Eigen::Matrix3d R_SO = X_OS.linear().transpose();
+    const Eigen::Vector3d p_SO = -(R_SO * X_OS.translation());
+    // Lower bound per triangle: its bounding sphere against the shape's box, then the separation
+    // along the box axes and the triangle normal (projections are 1-Lipschitz).
+    order.clear();
+    const Eigen::Vector3d& h = shape.half;
+    for (int f : faces) {
+      const auto fi = static_cast<std::size_t>(f);
+      const Eigen::Vector3d p = R_SO * object.face_centers[fi] + p_SO;
+      double lb = (p - p.cwiseMax(-h).cwiseMin(h)).norm() - object.face_radii[fi];
+      if (lb >= best) continue;
+      const auto& t = object.mesh.faces[fi];
+      const Eigen::Vector3d a = R_SO * vertices[static_cast<std::size_t>(t[0])] + p_SO;
+      const Eigen::Vector3d b = R_SO * vertices[static_cast<std::size_t>(t[1])] + p_SO;
+      const Eigen::Vector3d c = R_SO * vertices[static_cast<std::size_t>(t[2])] + p_SO;
+      const Eigen::Vector3d lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
+      lb = std::max(lb, (lo - h).cwiseMax(-h - hi).maxCoeff());
+      const Eigen::Vector3d n = R_SO * object.face_normals[fi];
+      lb = std::max(lb, std::abs(n.dot(a)) - n.cwiseAbs().dot(h));  // box centre is the origin
+      if (lb < best) order.emplace_back(lb, f);
+    }
+    std::sort(order.begin(), order.end());
+    const fcl::Transform3d X(X_OS);
+    for (const auto& [lb, f] : order) {
+      if (lb + 1e-9 >= best) break;  // within GJK's own tolerance (1e-7) of the best
+      const auto& t = object.mesh.faces[static_cast<std::size_t>(f)];
+      double d = 0.0;
+      fcl::Vector3d p_shape, p_tri;
+      const fcl::CollisionGeometryd* g = shape.geometry.get();
+      const Eigen::Vector3d& v0 = vertices[static_cast<std::size_t>(t[0])];
+      const Eigen::Vector3d& v1 = vertices[static_cast<std::size_t>(t[1])];
+      const Eigen::Vector3d& v2 = vertices[static_cast<std::size_t>(t[2])];
+      switch (g->getNodeType()) {
+        case fcl::GEOM_BOX:
+          solver.shapeTriangleDistance(*static_cast<const fcl::Boxd*>(g), X, v0, v1, v2, identity, &d, &p_shape, &p_tri);
+          break;
+        case fcl::GEOM_CYLINDER:
+          solver.shapeTriangleDistance(*static_cast<const fcl::Cylinderd*>(g), X, v0, v1, v2, identity, &d, &p_shape, &p_tri);
+          break;
+        default:
+          solver.shapeTriangleDistance(*static_cast<const fcl::Sphered*>(g), X, v0, v1, v2, identity, &d, &p_shape, &p_tri);
+          break;
+      }
+      ++collision_counters().triangle_calls;
+      d = std::max(d, 0.0);
+      if (d < best) {
+        best = d;
+        found = true;
+        out.p_link_O = p_shape;
+        out.p_object_O = p_tri;
+        out.face = f;
+        if (best <= 0.0) break;
+      }
+    }
+    if (best <= 0.0) break;
+  }
+  out.distance = best;
+  out.exact = found;
+  return out;
+}
+
 double HandCollision::link_link(int a, const Eigen::Isometry3d& X_OA, int b,
                                 const Eigen::Isometry3d& X_OB, double cutoff) const {
   const LinkShapes& A = impl_->links.at(static_cast<std::size_t>(a));
@@ -267,10 +417,38 @@ double HandCollision::link_link(int a, const Eigen::Isometry3d& X_OA, int b,
       fcl::DistanceResultd result;
       fcl::distance(sa.geometry.get(), fcl::Transform3d(X_OA * sa.X_LS), sb.geometry.get(),
                     fcl::Transform3d(X_OB * sb.X_LS), impl_->request, result);
+      ++collision_counters().link_calls;
       best = std::min(best, std::max(result.min_distance, 0.0));
     }
   }
   return best;
+}
+
+LinkProximity HandCollision::point_object(const Eigen::Vector3d& p_O, double cutoff) const {
+  const GraspObject::Impl& object = impl_->object->impl();
+  LinkProximity out;
+  out.p_link_O = p_O;
+  out.distance = cutoff;
+  const Eigen::Vector3d outside = (object.box_lo - p_O).cwiseMax(p_O - object.box_hi).cwiseMax(0.0);
+  if (outside.norm() > cutoff) {
+    out.distance = outside.norm();
+    return out;
+  }
+  // A sphere of negligible radius: FCL has no point primitive.
+  static const auto point = std::make_shared<fcl::Sphered>(1e-9);
+  fcl::DistanceResultd result;
+  result.min_distance = cutoff;
+  const fcl::Transform3d identity = fcl::Transform3d::Identity();
+  fcl::Transform3d X_OP = fcl::Transform3d::Identity();
+  X_OP.translation() = p_O;
+  fcl::distance(object.bvh.get(), identity, point.get(), X_OP, impl_->request, result);
+  ++collision_counters().object_calls;
+  if (!(result.min_distance < cutoff)) return out;
+  out.exact = true;
+  out.distance = std::max(result.min_distance, 0.0);
+  out.p_object_O = result.nearest_points[0];
+  out.face = static_cast<int>(result.b1);
+  return out;
 }
 
 }  // namespace medial_grasp

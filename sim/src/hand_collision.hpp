@@ -28,6 +28,25 @@ struct LinkProximity {
   int face = -1;
 };
 
+/// Per-thread counters of FCL distance calls (link-object, link-link), for benches and profiling.
+struct CollisionCounters {
+  long object_calls = 0;
+  long link_calls = 0;
+  long triangle_calls = 0;  // narrow-phase calls of link_triangles()
+};
+/// The calling thread's counters (reset by assigning {}).
+CollisionCounters& collision_counters();
+
+/// The object triangles near a link at one pose, for repeated exact queries while the link moves
+/// little (finger closing): every triangle within `radius` of the link at `X_OL` is listed, so at a
+/// pose whose points moved at most m from there, unlisted triangles are further than radius - m.
+struct LocalTriangles {
+  bool valid = false;
+  Eigen::Isometry3d X_OL = Eigen::Isometry3d::Identity();
+  double radius = 0.0;
+  std::vector<int> faces;
+};
+
 /// Distance queries for one hand model against one object. Const and thread-safe.
 class HandCollision {
  public:
@@ -57,10 +76,22 @@ class HandCollision {
   /// result is the same as without it.
   LinkProximity link_object(int link, const Eigen::Isometry3d& X_OL, double cutoff,
                             double upper_bound = std::numeric_limits<double>::infinity()) const;
+  /// Lists in `out` the object triangles whose bounding sphere is within `radius` [m] of one of the
+  /// link's shape boxes at X_OL (a superset of the triangles within `radius` of the link).
+  void gather_triangles(int link, const Eigen::Isometry3d& X_OL, double radius, LocalTriangles* out) const;
+  /// Exact link distance to the triangles `faces` (the same narrow phase as link_object's tree
+  /// leaves): triangles whose bounding sphere is at least `cutoff` from a shape's bounding box are
+  /// skipped; when none is nearer than `cutoff` the result is `cutoff`, not exact, without points.
+  LinkProximity link_triangles(int link, const Eigen::Isometry3d& X_OL, const std::vector<int>& faces,
+                               double cutoff) const;
   /// Link-link distance (0 when intersecting), or the bounding-sphere lower bound when it
   /// exceeds `cutoff`.
   double link_link(int a, const Eigen::Isometry3d& X_OA, int b, const Eigen::Isometry3d& X_OB,
                    double cutoff) const;
+  /// Distance from the point `p_O` (object frame) to the object surface [m], with the nearest
+  /// surface point (p_object_O; p_link_O = p_O) and its face. When nothing is nearer than `cutoff`
+  /// the result has `exact` false and distance `cutoff` (a lower bound). Used for contact patches.
+  LinkProximity point_object(const Eigen::Vector3d& p_O, double cutoff) const;
 
  private:
   struct Impl;

@@ -23,6 +23,11 @@ medial_grasp_sim_test(test_grasp_quality_random)
 medial_grasp_sim_test(test_hand_model)
 medial_grasp_sim_test(test_hand_model_errors)
 medial_grasp_sim_test(test_grasp_executor)
+# HandCollision's local triangle lists (private header) against FCL's tree search.
+medial_grasp_sim_test(test_hand_collision)
+target_include_directories(test_hand_collision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+# One executor per thread sharing the hand and object (the evaluator pool; scripts/tsan runs it).
+medial_grasp_sim_test(test_executor_threads)
 medial_grasp_sim_test(test_parallel_gripper)
 medial_grasp_sim_test(test_robust_quality)
 # Dynamic hold and dynamic closing (Simbody, 0.1 s per gravity direction; the documented 1 s run is

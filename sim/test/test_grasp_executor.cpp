@@ -2,6 +2,9 @@
 // grasp aimed past the object, contacts on the surface and on their links, conventions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <map>
 #include <set>
 #include <string>
 
@@ -65,7 +68,9 @@ TEST_F(ExecutorTest, ContactsLieOnTheSurfaceAndOnTheirLinks) {
   HandKinematics kin(hand_);
   const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(r.final_joints.data(), static_cast<Eigen::Index>(r.final_joints.size()));
   const auto& X = kin.link_poses(q, r.X_OH);
-  const double band = executor.options().contact_band_max;
+  // Nearest-point contacts lie in the contact band; patch contacts (box corners) within the patch
+  // tolerance.
+  const double band = std::max(executor.options().contact_band_max, executor.options().patch_tolerance);
   for (const auto& c : r.contacts) {
     EXPECT_LT(test::mesh_distance(mesh_, c.position), 1e-6) << c.link;
     const int link = hand_.link_index(c.link);
@@ -158,6 +163,35 @@ TEST_F(ExecutorTest, GraspFromBelowTouchesTheSupportPlane) {
   const GraspResult r = executor.execute(c);
   EXPECT_TRUE(r.touches_support);
   EXPECT_FALSE(executor.execute(power_candidate()).touches_support);
+}
+
+TEST_F(ExecutorTest, FingerPadOnABoxFaceContactsAlongThePad) {
+  // Palm pressed on the 6 x 6 cm face of a box (the thumb clears it below): the proximal phalanges,
+  // flush with the palm plate, touch the face along their pads (contact patch), not at one point.
+  const TriangleMesh box = test::box_mesh(Eigen::Vector3d(-0.02, -0.03, 0.045), Eigen::Vector3d(0.02, 0.03, 0.105));
+  const GraspObject object(box, Eigen::Vector3d(0, 0, 0.075), 0.05, "box");
+  GraspCandidate c = power_candidate();
+  c.target_O = Eigen::Vector3d(0.02, 0.0, 0.075);
+  auto max_contacts_per_link = [&](const GraspResult& r) {
+    std::map<std::string, int> per_link;
+    int most = 0;
+    for (const auto& k : r.contacts) most = std::max(most, ++per_link[k.link]);
+    return most;
+  };
+  GraspExecutor patch(hand_, object);
+  const GraspResult with_patch = patch.execute(c);
+  ASSERT_TRUE(with_patch.approach_contact);
+  EXPECT_GE(max_contacts_per_link(with_patch), 3);
+  for (const auto& k : with_patch.contacts) {
+    EXPECT_LT(test::mesh_distance(box, k.position), 1e-6) << k.link;
+    if (std::abs(k.position.x() - 0.02) < 1e-6) {
+      EXPECT_LT(k.normal.x(), -0.99) << k.link;  // into the face
+    }
+  }
+  ExecutorOptions one_point;
+  one_point.patch_tolerance = 0.0;
+  GraspExecutor nearest(hand_, object, one_point);
+  EXPECT_EQ(max_contacts_per_link(nearest.execute(c)), 1);
 }
 
 }  // namespace

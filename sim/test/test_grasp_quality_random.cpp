@@ -68,7 +68,8 @@ RandomSet random_set(std::mt19937& rng, int index) {
 
 TEST(GraspQualityRandom, FastPathMatchesQhullOnRandomSets) {
   std::mt19937 rng(20261214);
-  constexpr int kSets = 2400;
+  // 600 sets here; grasp_quality_bench compares many more (see the README's results).
+  constexpr int kSets = 600;
   int force_closure = 0;
   int not_force_closure = 0;
   int epa_failed = 0;

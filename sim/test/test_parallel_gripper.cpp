@@ -1,6 +1,7 @@
 // The executor works with any URDF hand with a companion file: a parallel-jaw gripper (issue 6).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "medial_grasp/sim/grasp_executor.hpp"
@@ -83,7 +84,7 @@ TEST(ParallelGripper, ThinWallIsNotTunnelled) {
   HandKinematics kin(hand);
   const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(r.final_joints.data(), 2);
   const auto& X = kin.link_poses(q, r.X_OH);
-  int jaw_contacts = 0;
+  std::set<int> faces;  // -1: the face at y0, +1: the face at y1
   for (const std::string jaw : {"left_jaw", "right_jaw"}) {
     const int link = hand.link_index(jaw);
     const auto& s = hand.links()[static_cast<std::size_t>(link)].shapes.at(0);
@@ -96,9 +97,18 @@ TEST(ParallelGripper, ThinWallIsNotTunnelled) {
       above += y > y1;
     }
     EXPECT_TRUE(below == 8 || above == 8) << jaw << " crosses the plate";
-    for (const auto& ct : r.contacts) jaw_contacts += ct.link == jaw;
+    // A jaw pad resting on the plate touches it along the pad (contact patch): every contact of one
+    // jaw lies on one face.
+    std::set<int> jaw_faces;
+    for (const auto& ct : r.contacts) {
+      if (ct.link != jaw) continue;
+      if (std::abs(ct.position.y() - y0) < 1e-6) jaw_faces.insert(-1);
+      if (std::abs(ct.position.y() - y1) < 1e-6) jaw_faces.insert(1);
+    }
+    EXPECT_EQ(jaw_faces.size(), 1u) << jaw;
+    faces.insert(jaw_faces.begin(), jaw_faces.end());
   }
-  EXPECT_EQ(jaw_contacts, 2);  // both jaws end on the plate, one on each face
+  EXPECT_EQ(faces.size(), 2u);  // both jaws end on the plate, one on each face
 }
 
 }  // namespace

@@ -54,6 +54,13 @@ struct ExecutorOptions {
   double pregrasp_distance = 0.10;
   /// Contacts of one link closer than this are merged [m].
   double merge_distance = 0.003;
+  /// Contact patch [m]: a link in contact also contacts the object at every corner of its
+  /// collision boxes that lies within this distance of the object (a finger pad resting on a face
+  /// touches along the pad, not at one point). Our reading of the paper's simulation (§III,
+  /// OpenRAVE): its collision report lists every contact point of a touching link, and a closing
+  /// step of about 0.02 rad (armar3_hand.md) ends 1-2 mm inside the object at a fingertip; 1 mm
+  /// keeps the patch to pads within 3 degrees of flush. 0: one nearest point per link (before).
+  double patch_tolerance = 0.001;
   /// Iteration caps (a joint still moving at the cap stops where it is).
   int max_approach_iterations = 2000;
   int max_close_iterations = 1000;
@@ -84,7 +91,10 @@ struct ExecutorOptions {
 /// depend on it; the result never depends on the order of the calls); a link is queried only when
 /// its lower bound (bounding volumes, or its last distance minus how far its bounding-box corners
 /// have moved since) could matter, and each tree search starts from the cutoff or from the
-/// distance between the link's last nearest points carried along with it.
+/// distance between the link's last nearest points carried along with it. While closing, a link's
+/// object distance is exact over a list of the triangles near it (the same GJK narrow phase as
+/// FCL's tree leaves, pruned by separating-axis bounds), rebuilt when the link has moved too far
+/// for the list to hold every triangle within the query's cutoff.
 class GraspExecutor {
  public:
   /// Throws std::invalid_argument when the model is not loaded, a link uses a mesh collision shape,

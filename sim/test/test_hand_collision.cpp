@@ -1,0 +1,91 @@
+// HandCollision's local triangle lists (the closing's exact queries) against FCL's tree search.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "hand_collision.hpp"
+#include "medial_grasp/sim/hand_model.hpp"
+#include "test_shapes.hpp"
+
+namespace medial_grasp {
+namespace {
+
+const std::string kModels = MEDIAL_GRASP_MODELS_SOURCE_DIR;
+
+class HandCollisionTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const Status s = HandModel::load(kModels + "/armar3_hand.hand.json", &hand_);
+    ASSERT_TRUE(s.ok()) << s.to_string();
+  }
+  HandModel hand_;
+};
+
+// Random poses of every link within 2 cm of a 64-segment cylinder: the distance over the triangles
+// gathered around the pose equals the tree search's exact distance, and "nothing below the cutoff"
+// agrees.
+TEST_F(HandCollisionTest, LocalTrianglesMatchTreeSearchNearACylinder) {
+  const TriangleMesh mesh = test::cylinder_mesh(0.04, 0.12);
+  GraspObject object(mesh, Eigen::Vector3d(0.0, 0.0, 0.06), 0.07, "cylinder");
+  HandCollision collision(hand_, object);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double cutoff = 0.01;
+  int compared = 0, beyond = 0;
+  for (int link = 0; link < static_cast<int>(hand_.links().size()); ++link) {
+    if (!collision.has_shapes(link)) continue;
+    for (int k = 0; k < 60; ++k) {
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.linear() = Eigen::Quaterniond(Eigen::Vector4d(unit(rng), unit(rng), unit(rng), unit(rng)).normalized())
+                       .toRotationMatrix();
+      const double angle = 3.14159 * unit(rng);
+      const double radius = 0.04 + collision.sphere_radius(link) * (0.3 + 0.7 * (0.5 + 0.5 * unit(rng)));
+      X.translation() = Eigen::Vector3d(radius * std::cos(angle), radius * std::sin(angle), 0.06 + 0.05 * unit(rng)) -
+                        X.linear() * collision.sphere_center_L(link);
+      const LinkProximity tree = collision.link_object(link, X, cutoff);
+      if (collision.coarse_bound(link, X) > 0.005) continue;  // the tree search is exact only near
+      LocalTriangles local;
+      collision.gather_triangles(link, X, cutoff + 0.005, &local);
+      const LinkProximity list = collision.link_triangles(link, X, local.faces, cutoff);
+      if (tree.exact && tree.distance < cutoff) {
+        ASSERT_TRUE(list.exact) << "link " << link << " pose " << k;
+        EXPECT_NEAR(list.distance, tree.distance, 1e-7) << "link " << link << " pose " << k;
+        ++compared;
+      } else {
+        EXPECT_FALSE(list.exact && list.distance < cutoff - 1e-7) << "link " << link << " pose " << k;
+        ++beyond;
+      }
+    }
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_GT(beyond, 10);
+}
+
+// A list gathered with a small radius misses far triangles: the query reports only what it has
+// (the executor rebuilds the list when the link has moved further than radius - cutoff).
+TEST_F(HandCollisionTest, EmptyListFindsNothing) {
+  const TriangleMesh mesh = test::box_mesh(Eigen::Vector3d(-0.05, -0.05, 0.0), Eigen::Vector3d(0.05, 0.05, 0.1));
+  GraspObject object(mesh, Eigen::Vector3d(0.0, 0.0, 0.05), 0.09, "box");
+  HandCollision collision(hand_, object);
+  const int link = hand_.link_index("index_link1");
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.0, 0.0, 0.1 + 0.003 + collision.sphere_radius(link)) -
+                    collision.sphere_center_L(link);
+  LocalTriangles local;
+  collision.gather_triangles(link, X, 0.02, &local);
+  ASSERT_FALSE(local.faces.empty());
+  const LinkProximity full = collision.link_triangles(link, X, local.faces, 0.05);
+  const LinkProximity tree = collision.link_object(link, X, 0.05);
+  ASSERT_TRUE(full.exact);
+  EXPECT_NEAR(full.distance, tree.distance, 1e-7);
+  const LinkProximity none = collision.link_triangles(link, X, {}, 0.05);
+  EXPECT_FALSE(none.exact);
+  EXPECT_DOUBLE_EQ(none.distance, 0.05);
+}
+
+}  // namespace
+}  // namespace medial_grasp
