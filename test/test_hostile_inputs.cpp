@@ -184,6 +184,8 @@ void check_case(const Case& c, const fs::path& file, std::uintmax_t bytes) {
   const std::string name = file.filename().string();
   EXPECT_NE(r.err.find(name), std::string::npos) << "message does not name " << name << ":\n" << r.err;
   for (const auto& n : c.needles) EXPECT_NE(r.err.find(n), std::string::npos) << "no '" << n << "' in\n" << r.err;
+  // The loader's checks name the problem before CGAL parses: its generic refusal means a gap.
+  EXPECT_EQ(r.err.find("reader rejected it"), std::string::npos) << "generic CGAL message:\n" << r.err;
   EXPECT_LE(r.wall_s, 2.0 * time_scale()) << r.err;
 #ifndef MEDIAL_GRASP_SANITIZED
   // Sanitizer runtimes add their own shadow memory: the bound holds for the plain build.

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <new>
 #include <sstream>
+#include <vector>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -140,6 +141,51 @@ Status check_obj(const std::string& path, const SoupLimits& limits) {
   return Status();
 }
 
+// ASCII STL structure as CGAL's reader walks it (case-sensitive keywords, whitespace-separated):
+// every 'facet' closes with 'endfacet' after exactly three 'vertex' entries, and 'endsolid' closes
+// the solid. Names the facet and line where a truncated or non-triangle file goes wrong.
+Status check_stl_ascii_structure(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line, token;
+  std::size_t number = 0, facets = 0, corners = 0, facet_line = 0;
+  bool in_facet = false, endsolid = false;
+  while (std::getline(in, line)) {
+    ++number;
+    std::istringstream ls(line);
+    while (ls >> token) {
+      if (token == "facet" && !in_facet) {
+        in_facet = true;
+        corners = 0;
+        facet_line = number;
+      } else if (token == "vertex" && in_facet) {
+        if (++corners > 3) {
+          std::ostringstream msg;
+          msg << "facet " << facets << " has more than 3 vertices (only triangles are supported)";
+          return line_error(path, number, msg.str());
+        }
+      } else if (token == "endfacet" && in_facet) {
+        if (corners != 3) {
+          std::ostringstream msg;
+          msg << "facet " << facets << " has " << corners << " vertices, expected 3";
+          return line_error(path, number, msg.str());
+        }
+        in_facet = false;
+        ++facets;
+      } else if (token == "endsolid" && !in_facet) {
+        endsolid = true;
+      }
+    }
+  }
+  if (in_facet) {
+    std::ostringstream msg;
+    msg << "file ends inside facet " << facets << " (opened on line " << facet_line << ", " << corners
+        << " of 3 vertices read): truncated ASCII STL";
+    return invalid(path, msg.str());
+  }
+  if (!endsolid) return invalid(path, "no 'endsolid' after the last facet: truncated ASCII STL");
+  return Status();
+}
+
 // ASCII STL: every 'vertex' is followed by three finite numbers; no NUL bytes; bounded count.
 Status check_stl_ascii(const std::string& path, const SoupLimits& limits) {
   std::ifstream in(path, std::ios::binary);
@@ -167,7 +213,7 @@ Status check_stl_ascii(const std::string& path, const SoupLimits& limits) {
       }
     }
   }
-  return Status();
+  return check_stl_ascii_structure(path);
 }
 
 // Reads at most `n` bytes from the start of the file.
@@ -242,51 +288,299 @@ Status check_stl(const std::string& path, std::size_t size, const SoupLimits& li
   return Status();
 }
 
+// One property of a PLY element: a scalar, or a list with its length type.
+struct PlyProperty {
+  std::string name;
+  std::string type;        // scalar type, or the item type of a list
+  std::string count_type;  // list length type; empty for a scalar
+};
+
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+// Bytes of the PLY types CGAL's reader knows (char..double and their int8..float64 names); 0 for
+// any other type (CGAL would skip it silently and misread every value after it).
+std::size_t ply_type_bytes(const std::string& t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
+  if (t == "double" || t == "float64") return 8;
+  return 0;
+}
+
+bool ply_float_type(const std::string& t) {
+  return t == "float" || t == "float32" || t == "double" || t == "float64";
+}
+
+// Range of an integer PLY type.
+void ply_int_range(const std::string& t, long long* lo, long long* hi) {
+  const bool is_unsigned = t[0] == 'u';
+  const int bits = static_cast<int>(8 * ply_type_bytes(t));
+  *lo = is_unsigned ? 0 : -(1LL << (bits - 1));
+  *hi = is_unsigned ? (1LL << bits) - 1 : (1LL << (bits - 1)) - 1;
+}
+
+enum class PlyRead { kOk, kEnd, kBad };
+
+template <typename T>
+double bytes_as(const unsigned char* b) {
+  T t{};
+  std::memcpy(&t, b, sizeof t);
+  return static_cast<double>(t);
+}
+
+// Reads one value of `type` from the body: a whitespace-separated token in ASCII (`binary` 0), or
+// its bytes (1 little, 2 big endian). `token` gets the ASCII text (for messages).
+PlyRead read_ply_value(std::istream& in, int binary, const std::string& type, double* value, std::string* token) {
+  if (binary == 0) {
+    if (!(in >> *token)) return PlyRead::kEnd;
+    if (ply_float_type(type)) return finite_number(*token, value) ? PlyRead::kOk : PlyRead::kBad;
+    long long v = 0, lo = 0, hi = 0;
+    ply_int_range(type, &lo, &hi);
+    if (!integer_token(*token, &v) || v < lo || v > hi) return PlyRead::kBad;
+    *value = static_cast<double>(v);
+    return PlyRead::kOk;
+  }
+  const std::size_t n = ply_type_bytes(type);
+  unsigned char b[8] = {};
+  if (!in.read(reinterpret_cast<char*>(b), static_cast<std::streamsize>(n))) return PlyRead::kEnd;
+  if (binary == 2) std::reverse(b, b + n);  // the host is little endian (x86-64, aarch64)
+  if (type == "char" || type == "int8") *value = bytes_as<std::int8_t>(b);
+  if (type == "uchar" || type == "uint8") *value = bytes_as<std::uint8_t>(b);
+  if (type == "short" || type == "int16") *value = bytes_as<std::int16_t>(b);
+  if (type == "ushort" || type == "uint16") *value = bytes_as<std::uint16_t>(b);
+  if (type == "int" || type == "int32") *value = bytes_as<std::int32_t>(b);
+  if (type == "uint" || type == "uint32") *value = bytes_as<std::uint32_t>(b);
+  if (type == "float" || type == "float32") *value = bytes_as<float>(b);
+  if (type == "double" || type == "float64") *value = bytes_as<double>(b);
+  if (!ply_float_type(type)) *token = std::to_string(static_cast<long long>(*value));
+  return PlyRead::kOk;
+}
+
+// PLY header and body checked the way CGAL's reader walks them: a known format on line 2, known
+// property types, element counts within the limits and the file size, then every value of every
+// element: present (not truncated), numeric, finite vertex coordinates, list lengths within the
+// polygon limit and face indices within [0, vertex count).
 Status check_ply(const std::string& path, std::size_t size, const SoupLimits& limits) {
   const std::string head = head_bytes(path, 65536);
   const std::size_t end = head.find("end_header");
   if (head.compare(0, 3, "ply") != 0) return invalid(path, "not a PLY file (no 'ply' magic)");
   if (end == std::string::npos) return invalid(path, "PLY header has no end_header within 64 KiB");
   std::istringstream in(head.substr(0, end));
-  std::string line, format;
+  std::string line;
+  std::vector<PlyElement> elements;
+  int binary = -1;
   std::uint64_t vertices = 0, faces = 0, vertex_bytes = 0;
-  std::string element;
-  auto type_size = [](const std::string& t) -> std::uint64_t {
-    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
-    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-    if (t == "double" || t == "float64" || t == "int64" || t == "uint64") return 8;
-    return 4;
-  };
-  while (std::getline(in, line)) {
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
     std::istringstream ls(line);
     std::string word;
     ls >> word;
-    if (word == "format") {
-      ls >> format;
+    if (number == 2) {
+      std::string format, version;
+      if (word != "format" || !(ls >> format >> version)) {
+        return invalid(path, "PLY line 2 is not 'format <ascii|binary_little_endian|binary_big_endian> <version>'");
+      }
+      if (format == "ascii") binary = 0;
+      if (format == "binary_little_endian") binary = 1;
+      if (format == "binary_big_endian") binary = 2;
+      if (binary < 0) {
+        return invalid(path, "PLY format " + shown(format) + " is not ascii, binary_little_endian or binary_big_endian");
+      }
     } else if (word == "element") {
-      std::string count;
+      std::string element, count;
       ls >> element >> count;
       if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos || count.size() > 18) {
         return invalid(path, "PLY element '" + element + "' has a malformed count '" + count + "'");
       }
-      const std::uint64_t n = std::stoull(count);
-      if (element == "vertex") vertices = n;
-      if (element == "face") faces = n;
-    } else if (word == "property" && element == "vertex") {
+      elements.push_back({element, std::stoull(count), {}});
+      if (element == "vertex") vertices = elements.back().count;
+      if (element == "face") faces = elements.back().count;
+    } else if (word == "property") {
+      PlyProperty p;
       std::string type;
       ls >> type;
-      vertex_bytes += type_size(type);
+      if (type == "list") {
+        ls >> p.count_type >> p.type >> p.name;
+      } else {
+        p.type = type;
+        ls >> p.name;
+      }
+      std::ostringstream where;
+      where << "PLY header line " << number << ": property " << shown(p.name);
+      if (elements.empty()) return invalid(path, where.str() + " comes before any element");
+      for (const std::string* t : {&p.type, &p.count_type}) {
+        if ((t == &p.type || !t->empty()) && ply_type_bytes(*t) == 0) {
+          return invalid(path, where.str() + " has the unknown type " + shown(*t) +
+                                   " (char, uchar, short, ushort, int, uint, float, double or int8..float64)");
+        }
+      }
+      if (!p.count_type.empty() && ply_float_type(p.count_type)) {
+        return invalid(path, where.str() + " has a list length of floating-point type " + shown(p.count_type));
+      }
+      if (elements.back().name == "vertex") vertex_bytes += ply_type_bytes(p.type);
+      elements.back().properties.push_back(p);
     }
   }
+  if (binary < 0) return invalid(path, "PLY header has no format line");
   if (Status s = check_counts(path, vertices, faces, limits); !s.ok()) return s;
   // Each vertex needs at least its properties, each face a count and three indices; in ASCII at
   // least two characters per value.
-  const bool binary = format.rfind("binary", 0) == 0;
   const std::uint64_t need = binary ? vertices * vertex_bytes + faces * 13 : vertices * 6 + faces * 8;
   if (need > size) {
     std::ostringstream msg;
     msg << "PLY header claims " << vertices << " vertices and " << faces << " faces, needing at least "
         << need << " bytes, but the file has " << size << " bytes (truncated or lying counts)";
+    return invalid(path, msg.str());
+  }
+  // The body starts after the end_header line.
+  const std::size_t body = head.find('\n', end);
+  std::ifstream data(path, std::ios::binary);
+  if (body != std::string::npos) data.seekg(static_cast<std::streamoff>(body + 1));
+  if (body == std::string::npos) data.setstate(std::ios::eofbit | std::ios::failbit);
+  std::string token;
+  for (const PlyElement& e : elements) {
+    const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
+    for (std::uint64_t i = 0; i < e.count; ++i) {
+      for (const PlyProperty& p : e.properties) {
+        // Built only for a message (the loop runs for every value of the file).
+        auto where = [&] {
+          std::ostringstream w;
+          w << e.name << " " << i << " (of " << e.count << "), property " << shown(p.name);
+          return w.str();
+        };
+        auto failure = [&](PlyRead r, const std::string& type) {
+          if (r == PlyRead::kEnd) {
+            return invalid(path, "file ends in " + where() + ": truncated PLY or lying element counts");
+          }
+          return invalid(path, where() + ": " + shown(token) + " is not a " +
+                                   (ply_float_type(type) ? "finite number" : "valid " + type + " value"));
+        };
+        double v = 0.0;
+        if (p.count_type.empty()) {
+          if (const PlyRead r = read_ply_value(data, binary, p.type, &v, &token); r != PlyRead::kOk) {
+            return failure(r, p.type);
+          }
+          if (is_vertex && (p.name == "x" || p.name == "y" || p.name == "z") && !std::isfinite(v)) {
+            std::ostringstream msg;
+            msg << where() << ": coordinate " << v << " is not finite";
+            return invalid(path, msg.str());
+          }
+          continue;
+        }
+        if (const PlyRead r = read_ply_value(data, binary, p.count_type, &v, &token); r != PlyRead::kOk) {
+          return failure(r, p.count_type);
+        }
+        if (v < 0.0 || v > static_cast<double>(kMaxPolygonVertices)) {
+          std::ostringstream msg;
+          msg << where() << ": list length " << v << " is negative or more than the limit of "
+              << kMaxPolygonVertices;
+          return invalid(path, msg.str());
+        }
+        const auto length = static_cast<std::size_t>(v);
+        const bool indices = is_face && (p.name == "vertex_indices" || p.name == "vertex_index");
+        for (std::size_t k = 0; k < length; ++k) {
+          if (const PlyRead r = read_ply_value(data, binary, p.type, &v, &token); r != PlyRead::kOk) {
+            if (r == PlyRead::kEnd) {
+              std::ostringstream msg;
+              msg << "file ends in " << where() << " after " << k << " of the " << length
+                  << " items its list length announces (truncated PLY or a bad list length)";
+              return invalid(path, msg.str());
+            }
+            return failure(r, p.type);
+          }
+          if (indices && !(v >= 0.0 && v < static_cast<double>(vertices) && v == std::floor(v))) {
+            std::ostringstream msg;
+            msg << e.name << " " << i << " indexes vertex " << v << ", out of range [0, " << vertices << ")";
+            return invalid(path, msg.str());
+          }
+        }
+      }
+    }
+  }
+  return Status();
+}
+
+// ASCII OFF body read the way CGAL's scanner reads it: after the header keyword and the counts,
+// one vertex per line and one face per line ('#' starts a comment, blank lines are skipped).
+// Checks that every vertex line starts with finite coordinates (three, four for 4OFF), every face
+// line with an integer corner count followed by that many integer indices in [0, nv), and that the
+// file holds as many lines as the header claims. BINARY, nOFF and SKEL files are left to CGAL.
+Status check_off_body(const std::string& path, std::uint64_t nv, std::uint64_t nf) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line, token;
+  std::size_t number = 0;
+  enum { kKeyword, kCounts, kVertices, kFaces } state = kKeyword;
+  std::size_t coordinates = 3, counts = 0;
+  std::uint64_t vertex = 0, face = 0;
+  while ((vertex < nv || face < nf) && std::getline(in, line)) {
+    ++number;
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream ls(line);
+    if (state == kKeyword || state == kCounts) {
+      if (state == kKeyword && ls >> token) {
+        const std::size_t off = token.find("OFF");
+        if (off == std::string::npos || off + 3 != token.size() || token.find('n') != std::string::npos) return Status();
+        if (token.find('4') != std::string::npos) coordinates = 4;
+        state = kCounts;
+      }
+      while (state == kCounts && ls >> token) {
+        if (token == "BINARY") return Status();
+        if (++counts == 2) state = nv > 0 ? kVertices : kFaces;
+      }
+      continue;  // the rest of the counts line (the edge count) is not used
+    }
+    std::vector<std::string> tokens;
+    while (ls >> token) tokens.push_back(token);
+    if (tokens.empty()) continue;
+    std::ostringstream msg;
+    if (state == kVertices) {
+      if (tokens.size() < coordinates) {
+        msg << "vertex " << vertex << " has " << tokens.size() << " coordinates, expected " << coordinates;
+        return line_error(path, number, msg.str());
+      }
+      for (std::size_t k = 0; k < coordinates; ++k) {
+        double v = 0.0;
+        if (!finite_number(tokens[k], &v)) {
+          msg << "vertex " << vertex << " coordinate " << shown(tokens[k]) << " is not a finite number";
+          return line_error(path, number, msg.str());
+        }
+      }
+      if (++vertex == nv) state = kFaces;
+      continue;
+    }
+    long long corners = 0;
+    if (!integer_token(tokens[0], &corners) || corners < 0 ||
+        corners > static_cast<long long>(kMaxPolygonVertices)) {
+      msg << "face " << face << " corner count " << shown(tokens[0]) << " is not an integer in [0, "
+          << kMaxPolygonVertices << "]";
+      return line_error(path, number, msg.str());
+    }
+    if (tokens.size() < static_cast<std::size_t>(corners) + 1) {
+      msg << "face " << face << " announces " << corners << " corners but lists " << tokens.size() - 1
+          << " indices";
+      return line_error(path, number, msg.str());
+    }
+    for (long long k = 1; k <= corners; ++k) {
+      long long index = 0;
+      if (!integer_token(tokens[k], &index)) {
+        msg << "face " << face << " index " << shown(tokens[k]) << " is not an integer";
+        return line_error(path, number, msg.str());
+      }
+      if (index < 0 || static_cast<std::uint64_t>(index) >= nv) {
+        msg << "face " << face << " indexes vertex " << index << ", out of range [0, " << nv << ")";
+        return line_error(path, number, msg.str());
+      }
+    }
+    ++face;
+  }
+  if (vertex < nv || face < nf) {
+    std::ostringstream msg;
+    msg << "OFF header claims " << nv << " vertices and " << nf << " faces but the file ends after " << vertex
+        << " vertex and " << face << " face lines (line " << number << "): truncated or lying counts";
     return invalid(path, msg.str());
   }
   return Status();
@@ -330,7 +624,7 @@ Status check_off(const std::string& path, std::size_t size, const SoupLimits& li
         << " bytes, but the file has " << size << " bytes (truncated or lying counts)";
     return invalid(path, msg.str());
   }
-  return Status();
+  return check_off_body(path, nv, nf);
 }
 
 struct ParseJob {

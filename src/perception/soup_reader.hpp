@@ -22,7 +22,9 @@ struct SoupLimits {
 };
 
 /// Checks a mesh file before parsing (exists, regular, non-empty, size, extension, and for STL /
-/// PLY / OFF the element counts of the header against the file size), then reads it with CGAL's
+/// PLY / OFF the element counts of the header against the file size; then the body of OBJ, ASCII
+/// STL, ASCII OFF and PLY files value by value, so that a bad file gets a message naming the line
+/// or element and the problem instead of CGAL's generic refusal), then reads it with CGAL's
 /// polygon-soup I/O, in a child process under RLIMIT_AS / RLIMIT_CPU when limits.isolate. Sets
 /// `format` to "obj", "stl", "ply" or "off" and `file_bytes`. Never throws.
 Status read_polygon_soup_file(const std::string& path, const SoupLimits& limits,

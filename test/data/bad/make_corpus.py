@@ -143,6 +143,8 @@ put("stl_degenerate_triangles.stl", stl_binary([[(0, 0, 0), (0.1, 0, 0), (0.2, 0
 put("stl_binary_posing_as_ascii.stl", stl_binary(TT, header=b"solid facet normal pretending to be ascii"), "odd", "")
 put("stl_ascii_nan.stl", stl_ascii(TT).replace("vertex 0 0 0.1", "vertex 0 0 nan"), "object", "")
 put("stl_ascii_truncated.stl", stl_ascii(TT)[:150], "object", "")
+put("stl_ascii_no_endsolid.stl", stl_ascii(TT, end=False), "object", "no 'endsolid' after the last facet")
+put("stl_ascii_quad_facet.stl", stl_ascii(TT[:1] + [TV]), "object", "facet 1 has more than 3 vertices")
 put("stl_ascii_garbage.stl", "solid x\nfacet normal 0 0 0\nouter loop\nvertex a b c\nendloop\nendfacet\nendsolid\n", "object", "")
 put("stl_giant.stl", stl_binary([[(x * 1e30, y * 1e30, z * 1e30) for x, y, z in t] for t in TT]), "object",
     "beyond the sane extent")
@@ -161,6 +163,12 @@ put("ply_binary_truncated.ply", ply_binary(TV, TF, cut=200), "object", "")
 put("ply_binary_lying_counts.ply", ply_binary(TV, TF, nv=100000, nf=100000), "object", "truncated or lying counts")
 put("ply_binary_bad_list_count.ply", ply_binary(TV, TF)[:-13] + struct.pack("<B", 255) + struct.pack("<3i", 0, 1, 2), "object", "")
 put("ply_unknown_format.ply", ply_ascii(TV, TF).replace("format ascii 1.0", "format klingon 9.9"), "object", "")
+put("ply_unknown_property_type.ply", ply_ascii(TV, TF).replace("property float y", "property int128 y"), "object",
+    "line 5: property 'y' has the unknown type 'int128'")
+put("ply_property_before_element.ply", ply_ascii(TV, TF, extra_header="property float w\n"), "object",
+    "property 'w' comes before any element")
+put("ply_ascii_short_face.ply", ply_ascii(TV, TF)[:-6] + "\n" + " " * 16 + "\n", "object",
+    "file ends in face 3 (of 4)")
 
 # ---- OFF -----------------------------------------------------------------------------------
 put("off_empty.off", "", "object", "empty file")
@@ -173,6 +181,12 @@ put("off_index_out_of_range.off", off(TV, [[0, 1, 2], [0, 1, 1234]]), "object", 
 put("off_nan_vertex.off", off(TV[:3] + [("nan", 0, 0.1)], TF), "object", "")
 put("off_truncated.off", off(TV, TF)[:30], "object", "")
 put("off_zero_vertex_face.off", off(TV, [[]] * 4), "object", "")
+put("off_short_face.off", off(TV, [[0, 2, 1], [0, 1]]).replace("2 0 1", "3 0 1"), "object",
+    "line 8: face 1 announces 3 corners but lists 2 indices")
+put("off_missing_faces.off", off(TV, TF[:2], nf=4) + "# " + "padding " * 4 + "\n", "object",
+    "ends after 4 vertex and 2 face lines")
+put("off_two_coordinates.off", off(TV, TF).replace("0 0.1 0\n", "0 0.1\n"), "object",
+    "line 5: vertex 2 has 2 coordinates, expected 3")
 
 # ---- Not a mesh at all ---------------------------------------------------------------------
 put("unknown_extension.xyz", "0 0 0\n1 1 1\n", "object", "unknown mesh extension")
@@ -305,16 +319,16 @@ NEEDLES = {
     "stl_count_below_size.stl": "room for 4 triangles",
     "stl_zero_triangles.stl": "no vertices or no faces",
     "stl_ascii_nan.stl": "'nan' is not a finite number",
-    "stl_ascii_truncated.stl": "reader rejected it",
+    "stl_ascii_truncated.stl": "file ends inside facet 1",
     "stl_ascii_garbage.stl": "'a' is not a finite number",
-    "ply_index_out_of_range.ply": "indexes vertex 77",
-    "ply_negative_index.ply": "indexes vertex",
-    "ply_nan_vertex.ply": "reader rejected it",
-    "ply_binary_truncated.ply": "reader rejected it",
-    "ply_binary_bad_list_count.ply": "reader rejected it",
-    "ply_unknown_format.ply": "reader rejected it",
-    "off_index_out_of_range.off": "reader rejected it",
-    "off_nan_vertex.off": "reader rejected it",
+    "ply_index_out_of_range.ply": "face 1 indexes vertex 77, out of range [0, 4)",
+    "ply_negative_index.ply": "face 0 indexes vertex -3, out of range [0, 4)",
+    "ply_nan_vertex.ply": "vertex 3 (of 4), property 'x': 'nan' is not a finite number",
+    "ply_binary_truncated.ply": "file ends in vertex 2 (of 4), property 'y'",
+    "ply_binary_bad_list_count.ply": "after 3 of the 255 items its list length announces",
+    "ply_unknown_format.ply": "PLY format 'klingon' is not ascii",
+    "off_index_out_of_range.off": "line 8: face 1 indexes vertex 1234, out of range [0, 4)",
+    "off_nan_vertex.off": "line 6: vertex 3 coordinate 'nan' is not a finite number",
     "off_truncated.off": "truncated or lying counts",
     "off_zero_vertex_face.off": "truncated or lying counts",
     "dangling_link.stl": "no such file",
