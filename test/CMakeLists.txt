@@ -54,7 +54,25 @@ if(BUILD_TESTING)
   target_compile_definitions(test_dds_components PRIVATE MEDIAL_GRASP_CLI="${medial_grasp_cli_file}"
                              MEDIAL_GRASP_KEYSTORE_SCRIPT="${MEDIAL_GRASP_REPO_ROOT}/scripts/keystore"
                              MEDIAL_GRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(test_dds_components DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+  # RUN_SERIAL: lease and liveliness timings must not compete with other tests under ctest -j.
+  gtest_discover_tests(test_dds_components DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
+                       PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+  # Faults and load over DDS (issue 9): burst to a slow subscriber, frozen sampler, killed
+  # evaluator; DDS domains 221-229. dds_burst_peer is the burst's publisher process.
+  add_executable(dds_burst_peer dds_burst_peer.cpp)
+  target_link_libraries(dds_burst_peer PRIVATE medial_grasp_interfaces::medial_grasp_dds)
+  medial_grasp_configure_target(dds_burst_peer)
+  add_executable(test_dds_faults test_dds_faults.cpp)
+  target_link_libraries(test_dds_faults PRIVATE medial_grasp::medial_grasp_components GTest::gtest_main
+                        nlohmann_json::nlohmann_json)
+  medial_grasp_configure_target(test_dds_faults)
+  add_dependencies(test_dds_faults dds_burst_peer)
+  target_compile_definitions(test_dds_faults PRIVATE MEDIAL_GRASP_CLI="${medial_grasp_cli_file}"
+                             MEDIAL_GRASP_BURST_PEER="$<TARGET_FILE:dds_burst_peer>")
+  # RUN_SERIAL: deadline and lease timings must not compete with other tests under ctest -j.
+  gtest_discover_tests(test_dds_faults DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
+                       PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
   # Hostile-input corpus of data/bad/ (issue 9) through the command-line tool.
   add_executable(test_hostile_inputs test_hostile_inputs.cpp)

@@ -1,6 +1,7 @@
 // Integration tests of the DDS components (issue 8): `medial_grasp serve` / `request` against
 // `medial_grasp plan`, in one process, one component per process, with three evaluators, and with
-// an evaluator killed (SIGKILL) or frozen (SIGSTOP) mid-request. Loopback only, one DDS domain id
+// an evaluator killed (SIGKILL) or frozen (SIGSTOP) mid-request, OctoMaps inline, 40 % datagram loss
+// on the evaluators' transports. Loopback only, one DDS domain id (211-220)
 // per test. Objects are planned coarsely (resolution 0.02 m, one back-off distance) to keep each
 // test well under a minute.
 
@@ -344,4 +345,58 @@ TEST(DdsComponents, EvaluatorJoiningMidRequestTakesAShareOfWhatIsLeft) {
                                                 << first.occurrences(" candidate ") << " of " << total;
   EXPECT_LT(first.occurrences(" candidate "), total) << "the first evaluator did everything";
   for (Child* c : {&pipeline, &first, &late}) EXPECT_EQ(c->interrupt(), 0) << c->log();
+}
+
+TEST(DdsComponents, OctomapFilesTravelInlineAndGiveThePlanResult) {
+  // A .bt (binary stream) and an .ot (full stream) made by `scan`, named by paths relative to the
+  // client's directory, which the server's working directory does not have: the server can only
+  // plan them from the maps in the requests.
+  const fs::path dir = temp_dir("inline_octomap");
+  const std::string in_dir = "cd '" + dir.string() + "' && '" + kCli + "' ";
+  auto sh = [&](const std::string& args, const std::string& log) {
+    const int status = std::system((in_dir + args + " > " + log + " 2>&1").c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  ASSERT_EQ(sh("scan salt_can --views 6 --voxel 0.01 --fill-interior --out filled.bt", "scan_bt.log"), 0)
+      << read_text(dir / "scan_bt.log");
+  ASSERT_EQ(sh("scan salt_can --views 6 --voxel 0.01 --out raw.ot", "scan_ot.log"), 0) << read_text(dir / "scan_ot.log");
+  Child serve("serve" + dds(219), dir / "serve.log");
+  ASSERT_TRUE(serve.wait_for("serving", std::chrono::seconds(30))) << serve.log();
+  for (const std::string map : {"filled.bt", "raw.ot"}) {
+    ASSERT_FALSE(fs::exists(fs::current_path() / map));
+    ASSERT_EQ(sh("request " + map + " " + kPlanOptions + dds(219) + " --timeout 120 --out dds_" + map + ".json",
+                 "request_" + map + ".log"),
+              0)
+        << read_text(dir / ("request_" + map + ".log")) << serve.log();
+    ASSERT_EQ(sh("plan " + map + " " + kPlanOptions + " -q --out plan_" + map + ".json", "plan_" + map + ".log"), 0)
+        << read_text(dir / ("plan_" + map + ".log"));
+    expect_same_result(dir / ("plan_" + map + ".json"), dir / ("dds_" + map + ".json"));
+    expect_each_candidate_once(dir / ("dds_" + map + ".json"));
+  }
+  EXPECT_EQ(serve.interrupt(), 0) << serve.log();
+}
+
+TEST(DdsComponents, FortyPercentDatagramLossOnTheResultPathLosesNothing) {
+  // Two evaluator processes whose transport (Fast DDS's test UDPv4 transport, UDP only) drops 40 %
+  // of every datagram they send: results, heartbeats, repairs, liveness and discovery. Reliable
+  // KEEP_ALL results are repaired; a beat lost long enough only makes a peer evaluate a candidate
+  // twice, which the collector deduplicates.
+  const fs::path dir = temp_dir("lossy");
+  const std::string udp = dds(220) + " --no-shm";
+  Child pipeline("serve --components surface_sampler,medial_analyzer" + udp, dir / "pipeline.log");
+  Child e1("serve --components grasp_evaluator --verbose --instance la --test-drop-percent 40" + udp, dir / "e1.log");
+  Child e2("serve --components grasp_evaluator --verbose --instance lb --test-drop-percent 40" + udp, dir / "e2.log");
+  for (const Child* c : {&pipeline, &e1, &e2}) {
+    ASSERT_TRUE(c->wait_for("serving", std::chrono::seconds(30))) << c->log();
+  }
+  const fs::path out = dir / "dds_salt_can.json";
+  const fs::path log = dir / "request.log";
+  ASSERT_EQ(run("request salt_can " + kPlanOptions + udp + " --workers 2 --timeout 240 --out '" + out.string() + "'", log), 0)
+      << read_text(log) << e1.log() << e2.log();
+  expect_each_candidate_once(out);
+  expect_same_result(plan_reference("salt_can", dir), out);
+  // Both lossy evaluators took part: the results came through their transports.
+  EXPECT_GT(e1.occurrences(" candidate "), 0) << e1.log();
+  EXPECT_GT(e2.occurrences(" candidate "), 0) << e2.log();
+  for (Child* c : {&pipeline, &e1, &e2}) EXPECT_EQ(c->interrupt(), 0) << c->log();
 }

@@ -34,6 +34,7 @@ void apply_common(const QosSettings& s, Qos* qos) {
   // Bounded IDL types have a huge maximum size: size payloads by the actual sample instead.
   qos->endpoint().history_memory_policy = frtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
   qos->data_sharing().off();
+  if (s.deadline.count() > 0) qos->deadline().period = to_duration(s.deadline);
 }
 
 }  // namespace

@@ -77,13 +77,18 @@ class WriterListener : public fdds::DataWriterListener {
 
 class ReaderListener : public fdds::DataReaderListener {
  public:
-  explicit ReaderListener(std::function<void()> on_data) : on_data_(std::move(on_data)) {}
+  ReaderListener(std::function<void()> on_data, std::function<void(int)> on_deadline_missed)
+      : on_data_(std::move(on_data)), on_deadline_missed_(std::move(on_deadline_missed)) {}
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& info) override {
     matches.set(info.current_count);
   }
   void on_data_available(fdds::DataReader*) override {
     std::lock_guard<std::mutex> lock(callback_mutex_);
     if (enabled_ && on_data_) on_data_();
+  }
+  void on_requested_deadline_missed(fdds::DataReader*, const fdds::RequestedDeadlineMissedStatus& status) override {
+    std::lock_guard<std::mutex> lock(callback_mutex_);
+    if (enabled_ && on_deadline_missed_) on_deadline_missed_(status.total_count);
   }
   /// Stops callbacks and waits for a running one to finish.
   void disable() {
@@ -96,6 +101,7 @@ class ReaderListener : public fdds::DataReaderListener {
   std::mutex callback_mutex_;
   bool enabled_ = true;
   std::function<void()> on_data_;
+  std::function<void(int)> on_deadline_missed_;
 };
 
 /// Collects the Fast DDS errors logged while a participant is being created, so that a rejected
@@ -299,7 +305,8 @@ const std::string& RawWriter::topic_name() const { return impl_->topic_name; }
 
 // ------------------------------------------------------------------------------------------------
 struct RawReader::Impl {
-  explicit Impl(std::function<void()> on_data) : listener(std::move(on_data)) {}
+  Impl(std::function<void()> on_data, std::function<void(int)> on_deadline_missed)
+      : listener(std::move(on_data), std::move(on_deadline_missed)) {}
   Participant* participant = nullptr;
   std::string topic_name;
   fdds::Subscriber* subscriber = nullptr;
@@ -308,8 +315,9 @@ struct RawReader::Impl {
 };
 
 RawReader::RawReader(Participant& participant, const std::string& topic_name,
-                     fdds::TopicDataType* type, QosProfile profile, std::function<void()> on_data)
-    : impl_(std::make_unique<Impl>(std::move(on_data))) {
+                     fdds::TopicDataType* type, QosProfile profile, std::function<void()> on_data,
+                     std::function<void(int)> on_deadline_missed)
+    : impl_(std::make_unique<Impl>(std::move(on_data), std::move(on_deadline_missed))) {
   if (type == nullptr) throw std::invalid_argument("RawReader: null type for topic " + topic_name);
   fdds::TypeSupport support(type);
   impl_->participant = &participant;

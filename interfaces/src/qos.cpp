@@ -13,6 +13,7 @@ const char* qos_profile_name(QosProfile profile) {
     case QosProfile::kResults: return "results";
     case QosProfile::kLargeSamples: return "large_samples";
     case QosProfile::kStatus: return "status";
+    case QosProfile::kHeartbeat: return "heartbeat";
   }
   return "unknown";
 }
@@ -52,6 +53,15 @@ QosSettings qos_settings(QosProfile profile) {
       s.transient_local = false;
       s.max_samples = 32;
       s.allocated_samples = 4;
+      break;
+    case QosProfile::kHeartbeat:
+      // Only the latest beat matters: a frozen reader never blocks the writer.
+      s.keep_all = false;
+      s.history_depth = 1;
+      s.transient_local = false;
+      s.max_samples = 1;
+      s.allocated_samples = 1;
+      s.deadline = kHeartbeatDeadline;
       break;
   }
   s.max_samples_per_instance = s.max_samples;

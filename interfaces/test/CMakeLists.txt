@@ -6,6 +6,12 @@ target_link_libraries(test_status PRIVATE medial_grasp_interfaces GTest::gtest_m
 medial_grasp_configure_target(test_status)
 gtest_discover_tests(test_status DISCOVERY_MODE PRE_TEST)
 
+# dds::publish_with_retry with a fake publisher (header only, no DDS traffic).
+add_executable(test_write_retry test_write_retry.cpp)
+target_link_libraries(test_write_retry PRIVATE medial_grasp_interfaces GTest::gtest_main)
+medial_grasp_configure_target(test_write_retry)
+gtest_discover_tests(test_write_retry DISCOVERY_MODE PRE_TEST)
+
 # DDS layer tests (link medial_grasp_dds).
 foreach(test_name test_cdr_roundtrip test_cdr_corruption test_qos test_domain_id test_message_bounds
                   test_participant test_dds_loopback)
@@ -26,9 +32,10 @@ target_compile_definitions(test_dds_loopback PRIVATE MEDIAL_GRASP_DDS_PEER="$<TA
 foreach(test_name test_cdr_roundtrip test_cdr_corruption test_qos test_domain_id test_message_bounds)
   gtest_discover_tests(${test_name} DISCOVERY_MODE PRE_TEST)
 endforeach()
-# DDS tests use pid-derived domain ids; give discovery time.
-gtest_discover_tests(test_participant DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 60)
-gtest_discover_tests(test_dds_loopback DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+# DDS tests use pid-derived domain ids; give discovery time. RUN_SERIAL: their timeouts and
+# 40 % loss repairs are measured on an otherwise idle machine when ctest runs with -j.
+gtest_discover_tests(test_participant DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
+gtest_discover_tests(test_dds_loopback DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 
 # DDS-Security: two keystores (the project's and a foreign CA's) made by scripts/keystore in the
 # build tree at test time (never committed), as a ctest fixture of every security test.
@@ -48,4 +55,4 @@ target_compile_definitions(test_security PRIVATE
   MEDIAL_GRASP_TEST_KEYSTORE_B="${_keystore_root}/b")
 # Authentication handshakes take a few seconds under load.
 gtest_discover_tests(test_security DISCOVERY_MODE PRE_TEST
-  PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED security_keystores)
+  PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED security_keystores RUN_SERIAL TRUE)

@@ -39,7 +39,7 @@ TEST(QosProfiles, ResultsAreReliableKeepAllTransientLocalWithFastHeartbeat) {
 
 TEST(QosProfiles, EveryProfileIsReliableAndBounded) {
   for (QosProfile p : {QosProfile::kRequests, QosProfile::kResults, QosProfile::kLargeSamples,
-                       QosProfile::kStatus}) {
+                       QosProfile::kStatus, QosProfile::kHeartbeat}) {
     SCOPED_TRACE(qos_profile_name(p));
     const QosSettings s = qos_settings(p);
     EXPECT_TRUE(s.reliable);
@@ -59,6 +59,21 @@ TEST(QosProfiles, EveryProfileIsReliableAndBounded) {
   EXPECT_EQ(writer_qos(QosProfile::kLargeSamples).history().kind, fdds::KEEP_LAST_HISTORY_QOS);
   EXPECT_EQ(writer_qos(QosProfile::kLargeSamples).history().depth, 2);
   EXPECT_STREQ(qos_profile_name(QosProfile::kLargeSamples), "large_samples");
+}
+
+TEST(QosProfiles, HeartbeatOffersAndRequestsA250MsDeadlineOnlyThere) {
+  const fdds::DataWriterQos w = writer_qos(QosProfile::kHeartbeat);
+  const fdds::DataReaderQos r = reader_qos(QosProfile::kHeartbeat);
+  EXPECT_EQ(w.deadline().period, Duration_t(0, 250000000u));
+  EXPECT_EQ(r.deadline().period, Duration_t(0, 250000000u));
+  EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(w.history().depth, 1);
+  EXPECT_EQ(w.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
+  EXPECT_LT(kHeartbeatPeriod, kHeartbeatDeadline);
+  EXPECT_STREQ(qos_profile_name(QosProfile::kHeartbeat), "heartbeat");
+  // The other profiles keep Fast DDS's infinite deadline (they match any writer).
+  EXPECT_EQ(writer_qos(QosProfile::kResults).deadline().period, fdds::DATAWRITER_QOS_DEFAULT.deadline().period);
+  EXPECT_EQ(reader_qos(QosProfile::kStatus).deadline().period, fdds::DATAREADER_QOS_DEFAULT.deadline().period);
 }
 
 TEST(QosProfiles, SharedMemorySegmentIs16MiB) {

@@ -53,6 +53,7 @@ struct LoadJob {
   std::string path;
   std::string ext;
   std::string bytes;  // full (.ot) serialisation of the tree, filled in the parent
+  const OctomapBlob* blob = nullptr;  // a received map instead of the file `path`
 };
 
 // Accepted leaf sizes at the finest depth [m] and the most finest-resolution voxels the occupied
@@ -91,8 +92,22 @@ int load_child(int fd, void* ctx) {
   if (log_fd >= 0) ::dup2(log_fd, STDERR_FILENO);
   std::string error;
   std::unique_ptr<octomap::OcTree> tree;
-  std::ifstream in(job->path, std::ios::binary);
-  if (job->ext == "bt") {
+  if (job->blob != nullptr) {
+    // As octomap_msgs::msgToMap reads octomap_server's message: no file header.
+    std::istringstream in(job->blob->data);
+    tree = std::make_unique<octomap::OcTree>(job->blob->resolution);
+    if (job->blob->binary) {
+      tree->readBinaryData(in);
+      if (in.fail()) error = "the binary node data ends early (truncated or not an OcTree stream)";
+    } else {
+      tree->readData(in);
+      if (in.fail()) error = "the full node data ends early (truncated or not an OcTree stream)";
+    }
+    if (error.empty() && in.peek() != std::char_traits<char>::eof()) {
+      error = "bytes left after the tree's node data (not an OcTree stream of this resolution)";
+    }
+  } else if (job->ext == "bt") {
+    std::ifstream in(job->path, std::ios::binary);
     tree = std::make_unique<octomap::OcTree>(0.1);
     if (!tree->readBinary(in)) {
       error = "octomap could not read it as a binary OcTree (.bt)";
@@ -100,6 +115,7 @@ int load_child(int fd, void* ctx) {
       error = "the node data ends early (truncated binary OcTree)";
     }
   } else {
+    std::ifstream in(job->path, std::ios::binary);
     std::unique_ptr<octomap::AbstractOcTree> any(octomap::AbstractOcTree::read(in));
     if (!any) {
       error = "octomap could not read it as a full OcTree (.ot)";
@@ -221,6 +237,70 @@ Status OccupancyMap::load(const std::string& path, OccupancyMap* out) {
   } catch (const std::exception& e) {
     return Status(StatusCode::kInternal, path + ": " + e.what());
   }
+}
+
+Status OccupancyMap::from_blob(const OctomapBlob& blob, const std::string& name, OccupancyMap* out) {
+  const std::string what = "OctoMap message '" + name + "'";
+  auto bad = [&](const std::string& m) { return Status(StatusCode::kInvalidInput, what + ": " + m); };
+  if (out == nullptr) return bad("no output map given");
+  if (blob.data.empty()) return bad("no node data (0 bytes)");
+  if (blob.data.size() > kMaxOctomapBlobBytes) {
+    return bad(std::to_string(blob.data.size()) + " bytes of node data exceed the 64 MiB limit");
+  }
+  if (!std::isfinite(blob.resolution) || blob.resolution < kMinResolution || blob.resolution > kMaxResolution) {
+    std::ostringstream m;
+    m << "resolution " << blob.resolution << " m outside [" << kMinResolution << ", " << kMaxResolution << "] m";
+    return bad(m.str());
+  }
+  const bool same_bits = blob.id == "ColorOcTree" || blob.id == "OcTreeStamped";
+  if (blob.id != "OcTree" && !(blob.binary && same_bits)) {
+    return bad("tree class '" + blob.id.substr(0, 64) + "' is not supported (" +
+               (blob.binary ? "OcTree, ColorOcTree or OcTreeStamped" : "full data: OcTree only") + ")");
+  }
+  try {
+    LoadJob job;
+    job.path = what;
+    job.blob = &blob;
+    const std::size_t size = blob.data.size();
+    const std::size_t memory = std::min(std::size_t{2} << 30, (std::size_t{64} << 20) + 32 * size);
+    const unsigned slow = detail::address_space_limit_enforced() ? 1 : 5;
+    const unsigned cpu = std::min(60u, slow * (1 + static_cast<unsigned>(size >> 22)));
+    Status s = detail::run_isolated(what, memory, cpu, &load_child, &job, &load_parent, &job);
+    if (!s.ok()) return s;
+    double res = 0.0;
+    std::memcpy(&res, job.bytes.data(), sizeof res);
+    auto tree = std::make_unique<octomap::OcTree>(res);
+    std::istringstream in(job.bytes.substr(sizeof res));
+    tree->readData(in);
+    if (in.fail()) return Status(StatusCode::kInternal, what + ": the tree sent back by the reader is incomplete");
+    out->impl_->tree = std::move(tree);
+    return Status();
+  } catch (const std::exception& e) {
+    return Status(StatusCode::kInternal, what + ": " + e.what());
+  }
+}
+
+Status OccupancyMap::to_blob(bool binary, OctomapBlob* out) const {
+  if (out == nullptr) return Status(StatusCode::kInvalidInput, "OccupancyMap::to_blob: no output given");
+  if (!valid()) return Status(StatusCode::kInvalidInput, "OccupancyMap::to_blob: no tree");
+  std::ostringstream data;
+  if (binary) {
+    impl_->tree->writeBinaryData(data);
+  } else {
+    impl_->tree->writeData(data);
+  }
+  if (!data) return Status(StatusCode::kInternal, "OccupancyMap::to_blob: octomap could not serialise the tree");
+  OctomapBlob blob;
+  blob.binary = binary;
+  blob.id = impl_->tree->getTreeType();
+  blob.resolution = impl_->tree->getResolution();
+  blob.data = data.str();
+  if (blob.data.size() > kMaxOctomapBlobBytes) {
+    return Status(StatusCode::kInvalidInput, "OccupancyMap::to_blob: " + std::to_string(blob.data.size()) +
+                                                 " bytes exceed the 64 MiB limit of an OctoMap message");
+  }
+  *out = std::move(blob);
+  return Status();
 }
 
 Status OccupancyMap::save(const std::string& path) const {

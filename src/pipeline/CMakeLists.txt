@@ -61,7 +61,8 @@ add_library(medial_grasp_components SHARED
   src/components/surface_sampler.cpp
   src/components/medial_analyzer.cpp
   src/components/grasp_evaluator.cpp
-  src/components/result_collector.cpp)
+  src/components/result_collector.cpp
+  src/components/health_monitor.cpp)
 add_library(medial_grasp::medial_grasp_components ALIAS medial_grasp_components)
 target_link_libraries(medial_grasp_components
   PUBLIC medial_grasp medial_grasp_interfaces::medial_grasp_dds

@@ -51,10 +51,13 @@ class RawWriter {
 class RawReader {
  public:
   /// Creates a reader on `topic_name` with `profile`; takes ownership of `type`. `on_data` (may be
-  /// empty) runs on a Fast DDS thread whenever samples arrive. Throws like RawWriter.
+  /// empty) runs on a Fast DDS thread whenever samples arrive. `on_deadline_missed` (may be empty)
+  /// runs on a Fast DDS thread each time the profile's DEADLINE passes without a sample, with the
+  /// total count of misses so far; the listener is on the reader itself (Debian's Fast DDS 2.9.1
+  /// crashes when only the participant has one). Throws like RawWriter.
   RawReader(Participant& participant, const std::string& topic_name,
             eprosima::fastdds::dds::TopicDataType* type, QosProfile profile,
-            std::function<void()> on_data = {});
+            std::function<void()> on_data = {}, std::function<void(int total_missed)> on_deadline_missed = {});
   /// Detaches the listener, deletes the reader and its subscriber.
   ~RawReader();
   RawReader(const RawReader&) = delete;

@@ -44,9 +44,18 @@ enum class QosProfile {
   kLargeSamples,  ///< RELIABLE, KEEP_LAST 2, TRANSIENT_LOCAL; meant for MB-sized samples (use with
                   ///< the 16 MiB shared-memory segment of Participant).
   kStatus,        ///< RELIABLE, KEEP_LAST 16, VOLATILE: progress reports.
+  kHeartbeat,     ///< RELIABLE, KEEP_LAST 1, VOLATILE, DEADLINE kHeartbeatDeadline: a component's
+                  ///< periodic liveness status (every kHeartbeatPeriod); a reader's listener
+                  ///< reports a writer silent for longer (issue 9).
 };
 
-/// Stable lower-case profile name ("requests", "results", "large_samples", "status").
+/// Period of the liveness status a component publishes on a kHeartbeat topic.
+inline constexpr std::chrono::milliseconds kHeartbeatPeriod{100};
+/// DEADLINE of the kHeartbeat profile (offered by writers, requested by readers): 2.5 periods, so
+/// that a late beat on a loaded machine is not a missed deadline.
+inline constexpr std::chrono::milliseconds kHeartbeatDeadline{250};
+
+/// Stable lower-case profile name ("requests", "results", "large_samples", "status", "heartbeat").
 const char* qos_profile_name(QosProfile profile);
 
 /// The values of a named profile, shared by writers and readers of that profile.
@@ -76,6 +85,8 @@ struct QosSettings {
   std::chrono::milliseconds writer_liveliness_lease{1000};
   /// Writer liveliness announcement period (a third of the lease).
   std::chrono::milliseconds writer_liveliness_announcement{333};
+  /// DEADLINE period (writers offer it, readers request it); 0: none (infinite).
+  std::chrono::milliseconds deadline{0};
 };
 
 /// The settings of `profile` (see QosProfile for the values).

@@ -20,12 +20,17 @@ class TypedSubscriber {
   /// Called on a Fast DDS thread with each valid sample; must not throw.
   using Callback = std::function<void(const Message&)>;
 
+  /// Called on a Fast DDS thread each time the profile's DEADLINE passes without a sample (see
+  /// RawReader); receives the total count of misses; must not throw.
+  using DeadlineCallback = std::function<void(int total_missed)>;
+
   /// Creates the reader; throws like RawReader.
   TypedSubscriber(Participant& participant, const std::string& topic_name, QosProfile profile,
-                  Callback callback = {})
+                  Callback callback = {}, DeadlineCallback on_deadline_missed = {})
       : callback_(std::move(callback)),
         reader_(participant, topic_name, new PubSubType(), profile,
-                callback_ ? std::function<void()>([this] { drain(); }) : std::function<void()>()) {}
+                callback_ ? std::function<void()>([this] { drain(); }) : std::function<void()>(),
+                std::move(on_deadline_missed)) {}
 
   /// Takes the next sample: kOk, kTimeout (none available) or kInvalidInput (a corrupt sample was
   /// dropped; call again for the next one).

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -13,6 +14,25 @@
 #include "medial_grasp/perception/triangle_mesh.hpp"
 
 namespace medial_grasp {
+
+/// An OctoMap as octomap_msgs/Octomap carries it (without the ROS header), i.e. as octomap_server
+/// publishes it on octomap_binary (binary = true: octomap::AbstractOccupancyOcTree::writeBinaryData,
+/// occupied/free bits only) or octomap_full (binary = false: AbstractOcTree::writeData, full log-odds).
+/// Neither carries octomap's file header: the tree class and leaf size travel as `id` and
+/// `resolution`. Untrusted when received: OccupancyMap::from_blob checks and parses it.
+struct OctomapBlob {
+  /// Binary (occupied/free) stream; false: full stream with log-odds per node.
+  bool binary = true;
+  /// Tree class name ("OcTree").
+  std::string id = "OcTree";
+  /// Leaf size at the finest depth [m].
+  double resolution = 0.0;
+  /// The serialised nodes.
+  std::string data;
+};
+
+/// Most bytes OccupancyMap::from_blob accepts (the Octomap message's bound, 64 MiB).
+inline constexpr std::size_t kMaxOctomapBlobBytes = std::size_t{64} << 20;
 
 /// An occupancy octree (octomap::OcTree behind a pimpl) in the object frame O [m].
 class OccupancyMap {
@@ -31,6 +51,19 @@ class OccupancyMap {
   static Status load(const std::string& path, OccupancyMap* out);
   /// Writes the tree as `.bt` (binary, maximum-likelihood) or `.ot` by extension.
   Status save(const std::string& path) const;
+
+  /// Parses a received OctoMap (octomap_server's message layout, see OctomapBlob) as `load` parses a
+  /// file: in a child process under memory and CPU limits, with the same checks (an OcTree, complete
+  /// node data, resolution in [1e-5, 10] m, occupied leaves expanding to at most 2e6 finest voxels).
+  /// `id` must be "OcTree"; a binary stream may also say "ColorOcTree" or "OcTreeStamped" (their
+  /// binary streams carry the same occupancy bits). Never throws: empty or oversized data (beyond
+  /// kMaxOctomapBlobBytes), a bad resolution or id, or data octomap cannot parse return
+  /// kInvalidInput naming `name` and the problem.
+  static Status from_blob(const OctomapBlob& blob, const std::string& name, OccupancyMap* out);
+  /// Serialises the tree as octomap_server publishes it: binary (writeBinaryData; leaves become
+  /// occupied or free) or full (writeData, exact log-odds); id "OcTree". kInvalidInput without a
+  /// tree or beyond kMaxOctomapBlobBytes.
+  Status to_blob(bool binary, OctomapBlob* out) const;
 
   /// True when a tree is held.
   bool valid() const;

@@ -25,6 +25,11 @@ namespace medial_grasp {
 /// kStatus; header.frame_id is the worker id, header.request_id the request it works on or "*").
 inline constexpr const char kTopicEvaluatorStatus[] = "rt/medial_grasp/evaluator_status";
 
+/// Topic of the SurfaceSampler's liveness beat (PlannerStatus "alive" every dds::kHeartbeatPeriod,
+/// profile kHeartbeat with its DEADLINE; header.frame_id is the sampler id, request_id "*"). The
+/// health_monitor component reports a missed deadline on kTopicPlannerStatus (issue 9).
+inline constexpr const char kTopicSamplerStatus[] = "rt/medial_grasp/sampler_status";
+
 /// Called by a ResultCollector when a request is complete (status ok, result filled) or failed
 /// (status names the failing stage). Runs on the collector's thread; must not throw.
 using ResultCallback = std::function<void(const std::string& request_id, const Status& status, const PlanResult& result)>;
@@ -37,6 +42,10 @@ struct ComponentOptions {
   bool localhost_only = false;
   /// All: shared-memory transport ahead of UDPv4 [true].
   bool shared_memory = true;
+  /// All (tests only): percentage of the datagrams this process's participant sends that are
+  /// dropped, 0..90, by Fast DDS's test UDPv4 transport (per datagram: data, heartbeats, repairs,
+  /// discovery). Needs localhost_only and shared_memory off (shared memory would bypass it) [0].
+  int test_drop_percent = 0;
   /// All: instance name shown in discovery and used in worker ids (empty: the component name).
   std::string instance;
   /// GraspEvaluator: period of its liveness announcements [ms], 20..2000 [250].
@@ -102,7 +111,8 @@ class Component {
 using ComponentFactory = std::function<std::unique_ptr<Component>(const ComponentOptions&)>;
 
 /// Registered names in pipeline order: surface_sampler, medial_analyzer, grasp_evaluator,
-/// result_collector (plus any added with register_component).
+/// result_collector, health_monitor (reports a silent sampler on kTopicPlannerStatus; plus any
+/// added with register_component).
 std::vector<std::string> component_names();
 
 /// Adds (or replaces) a factory under `name`.

@@ -17,6 +17,7 @@
 #include "medial_grasp/interfaces/status.hpp"
 #include "medial_grasp/medial/medial_axis.hpp"
 #include "medial_grasp/medial/slice_analysis.hpp"
+#include "medial_grasp/perception/occupancy_map.hpp"
 #include "medial_grasp/perception/surface_samples.hpp"
 #include "medial_grasp/perception/triangle_mesh.hpp"
 #include "medial_grasp/pipeline/plan_options.hpp"
@@ -62,17 +63,22 @@ struct PlanRequest {
   /// True when `mesh` holds the object (ObjectRequest SOURCE_MESH); options.object then names it.
   bool has_inline_mesh = false;
   TriangleMesh mesh;
+  /// True when `octomap` holds the object (ObjectRequest SOURCE_OCTOMAP, the map as octomap_server
+  /// publishes it); options.object then names it. Parsed (and checked) by the load stage.
+  bool has_inline_octomap = false;
+  OctomapBlob octomap;
   std::vector<std::string> warnings;
 };
 
 /// Encodes a request: options.object as SOURCE_BUILTIN when it names a paper object, else as
-/// SOURCE_MESH with `request.mesh` when has_inline_mesh, else SOURCE_PATH (OctoMap files: the
-/// receiver reads the path). Options travel as name/value parameters (numbers with 17 digits, so
+/// SOURCE_MESH with `request.mesh` when has_inline_mesh, as SOURCE_OCTOMAP with `request.octomap`
+/// when has_inline_octomap, else SOURCE_PATH (the receiver reads the path). Options travel as name/value parameters (numbers with 17 digits, so
 /// they round-trip exactly). kInvalidInput when an option cannot travel (custom hand URDF, top > 0,
 /// a time budget) or a size exceeds the IDL bounds.
 Status request_to_message(const PlanRequest& request, medial_grasp_interfaces::msg::ObjectRequest* out);
 /// Decodes and validates a request: known source kind, mesh sizes and indices, finite
-/// coordinates, known parameter names with parseable values, validate_plan_options().
+/// coordinates, OctoMap data non-empty within kMaxOctomapBytes with a printable id and a finite
+/// positive resolution (the tree itself is parsed by the load stage), known parameter names with parseable values, validate_plan_options().
 Status request_from_message(const medial_grasp_interfaces::msg::ObjectRequest& in, PlanRequest* out);
 
 /// Encodes surface samples (points and normals as float64 triples). kInvalidInput beyond

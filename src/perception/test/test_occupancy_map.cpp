@@ -185,6 +185,79 @@ TEST_F(OccupancyMapTest, OtRoundTrip) {
   EXPECT_EQ(a.occupied_voxel_centers(), b.occupied_voxel_centers());
 }
 
+TEST_F(OccupancyMapTest, BlobsAsOctomapServerPublishesThemGiveTheFilesMap) {
+  // A .bt read back from its binary message stream and an .ot from its full stream hold the same
+  // tree as the file: the same voxels and the same samples.
+  const OccupancyMap scanned = simulate_depth_scan(test_box());
+  for (const bool binary : {true, false}) {
+    const std::string file = path(binary ? "box.bt" : "box.ot");
+    ASSERT_TRUE(scanned.save(file).ok());
+    OccupancyMap from_file;
+    ASSERT_TRUE(OccupancyMap::load(file, &from_file).ok());
+    OctomapBlob blob;
+    ASSERT_TRUE(from_file.to_blob(binary, &blob).ok());
+    EXPECT_EQ(blob.binary, binary);
+    EXPECT_EQ(blob.id, "OcTree");
+    EXPECT_EQ(blob.resolution, from_file.resolution());
+    OccupancyMap from_blob;
+    const Status s = OccupancyMap::from_blob(blob, "box", &from_blob);
+    ASSERT_TRUE(s.ok()) << s.to_string();
+    EXPECT_EQ(from_blob.resolution(), from_file.resolution());
+    EXPECT_EQ(from_blob.occupied_voxel_centers(), from_file.occupied_voxel_centers()) << file;
+    const SurfaceSamples a = sample_occupancy(from_file);
+    const SurfaceSamples b = sample_occupancy(from_blob);
+    EXPECT_EQ(a.points, b.points) << file;
+    EXPECT_EQ(a.normals, b.normals) << file;
+  }
+}
+
+TEST_F(OccupancyMapTest, HostileBlobsGiveStatusesNamingTheMap) {
+  OctomapBlob good;
+  ASSERT_TRUE(simulate_depth_scan(test_box()).to_blob(true, &good).ok());
+  auto expect_error = [](const OctomapBlob& blob, const std::string& what) {
+    OccupancyMap map;
+    const Status s = OccupancyMap::from_blob(blob, "hostile", &map);
+    EXPECT_EQ(s.code(), StatusCode::kInvalidInput) << s.to_string();
+    EXPECT_NE(s.message().find("hostile"), std::string::npos) << s.message();
+    EXPECT_NE(s.message().find(what), std::string::npos) << "expected '" << what << "' in: " << s.message();
+    EXPECT_FALSE(map.valid());
+  };
+  OctomapBlob b = good;
+  b.data.clear();
+  expect_error(b, "no node data");
+  b = good;
+  b.data.assign(kMaxOctomapBlobBytes + 1, '\x55');
+  expect_error(b, "64 MiB");
+  b = good;
+  b.resolution = std::nan("");
+  expect_error(b, "resolution");
+  b.resolution = 0.0;
+  expect_error(b, "resolution");
+  b = good;
+  b.id = "ColorOcTree";
+  b.binary = false;
+  expect_error(b, "not supported");
+  b = good;
+  b.id = "SomethingElse";
+  expect_error(b, "not supported");
+  b = good;
+  b.data += "trailing";
+  expect_error(b, "bytes left");
+  // Cut short, and random bytes: octomap's reader runs in a child process, so whatever it does
+  // (reading past the end, deep recursion) ends as a status.
+  b = good;
+  b.data.resize(b.data.size() / 3);
+  OccupancyMap map;
+  Status s = OccupancyMap::from_blob(b, "cut", &map);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("cut"), std::string::npos) << s.message();
+  b.data.assign(4096, '\xff');
+  s = OccupancyMap::from_blob(b, "ones", &map);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("ones"), std::string::npos) << s.message();
+  EXPECT_FALSE(map.valid());
+}
+
 TEST(OccupancyMapOptions, BadOptionsThrow) {
   DepthScanOptions scan;
   scan.num_views = 0;

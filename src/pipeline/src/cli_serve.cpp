@@ -23,6 +23,7 @@
 #include "medial_grasp/interfaces/typed_publisher.hpp"
 #include "medial_grasp/interfaces/typed_subscriber.hpp"
 #include "medial_grasp/perception/object_loader.hpp"
+#include "medial_grasp/perception/occupancy_map.hpp"
 #include "medial_grasp/perception/paper_objects.hpp"
 #include "medial_grasp/pipeline/components.hpp"
 #include "medial_grasp/pipeline/message_conversion.hpp"
@@ -117,6 +118,8 @@ void ServeCommand::setup(CLI::App* app) {
   app->add_option("--keystore", keystore, "Keystore made by scripts/keystore (default: MEDIAL_GRASP_KEYSTORE)");
   app->add_option("--enclave", enclave,
                   "Enclave (default: MEDIAL_GRASP_ENCLAVE, else the component's own, /medial_grasp/serve for several)");
+  // Tests only (not in --help): Fast DDS's test UDPv4 transport drops this % of sent datagrams.
+  app->add_option("--test-drop-percent", test_drop_percent)->group("");
 }
 
 int ServeCommand::run() const {
@@ -129,6 +132,7 @@ int ServeCommand::run() const {
   options.worker_lease_ms = worker_lease_ms;
   options.instance = instance;
   options.verbose = verbose;
+  options.test_drop_percent = test_drop_percent;
   Status s = options.validate();
   if (!s.ok()) return usage(s.message());
   s = security_from_flags(security, keystore, enclave,
@@ -192,7 +196,7 @@ int ServeCommand::run() const {
 // ---- request -----------------------------------------------------------------------------------
 
 void RequestCommand::setup(CLI::App* app) {
-  app->add_option("OBJECT", options.object, "Built-in object name, mesh file (sent inline) or OctoMap path")->required();
+  app->add_option("OBJECT", options.object, "Built-in object name, or mesh or OctoMap (.bt/.ot) file (sent inline)")->required();
   app->add_option("--domain", domain, "DDS domain id 0..232 (default: MEDIAL_GRASP_DDS_DOMAIN, else 0)");
   app->add_option("--out,-o", out, "Result file (JSON, schema medial_grasp/result/1)");
   app->add_option("--timeout", timeout_s, "Give up after this long [s]")->capture_default_str();
@@ -256,7 +260,16 @@ int RequestCommand::run() {
     if (!std::filesystem::is_regular_file(options.object, ec)) {
       return usage("OBJECT '" + options.object + "': no such file and not a built-in object");
     }
-    if (!is_octomap(options.object)) {
+    if (is_octomap(options.object)) {
+      // The map travels inline as octomap_server publishes it (a .bt binary, an .ot full), read
+      // here exactly as `plan` reads it.
+      OccupancyMap map;
+      s = OccupancyMap::load(options.object, &map);
+      if (!s.ok()) return usage(s.message());
+      s = map.to_blob(std::filesystem::path(options.object).extension() == ".bt", &request.octomap);
+      if (!s.ok()) return usage(options.object + ": " + s.message());
+      request.has_inline_octomap = true;
+    } else {
       // The object travels inline, loaded here exactly as `plan` loads it.
       LoadOptions load;
       load.scale = options.unit_scale;

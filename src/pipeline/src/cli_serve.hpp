@@ -30,6 +30,7 @@ struct ServeCommand {
   std::string security;  ///< --security off|enforce (empty: MEDIAL_GRASP_SECURITY).
   std::string keystore;  ///< --keystore DIR (empty: MEDIAL_GRASP_KEYSTORE).
   std::string enclave;   ///< --enclave NAME (empty: MEDIAL_GRASP_ENCLAVE, else a default per component set).
+  int test_drop_percent = 0;  ///< Hidden --test-drop-percent P: ComponentOptions::test_drop_percent (tests).
 
   /// Declares the options on `app`.
   void setup(CLI::App* app);
@@ -38,8 +39,8 @@ struct ServeCommand {
 };
 
 /// `medial_grasp request OBJECT [--domain D] [--out FILE.json] [--timeout S]`: publishes an
-/// ObjectRequest (built-in objects by name, mesh files inline so that remote servers need no
-/// file), collects the answer of a running `serve` and writes the same result file `plan` writes
+/// ObjectRequest (built-in objects by name, mesh and OctoMap files inline so that remote servers
+/// need no file), collects the answer of a running `serve` and writes the same result file `plan` writes
 /// for the same options (timings aside). Waits for --workers evaluators before sending. Exit 0 on
 /// success, 2 for bad input (also when the server rejects the object), 1 on timeout or failure.
 struct RequestCommand {

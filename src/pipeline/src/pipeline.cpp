@@ -107,7 +107,8 @@ using detail::Input;
 Status load_input(const PlanOptions& options, const detail::InlineObject* inline_object, Input* in, ObjectInfo* info) {
   namespace fs = std::filesystem;
   info->source = options.object;
-  if (inline_object != nullptr) {
+  const bool inline_map = inline_object != nullptr && inline_object->octomap != nullptr;
+  if (inline_object != nullptr && !inline_map) {
     // Already loaded by the sender (scale, up axis applied): validated again, in its own frame.
     std::vector<std::vector<std::size_t>> polygons;
     polygons.reserve(inline_object->mesh.faces.size());
@@ -119,9 +120,10 @@ Status load_input(const PlanOptions& options, const detail::InlineObject* inline
     info->name = fs::path(options.object).stem().string();
     info->warnings = inline_object->warnings;
     info->triangles = static_cast<std::int64_t>(in->mesh.triangle_count());
-  } else if (is_octomap_path(options.object)) {
+  } else if (inline_map || is_octomap_path(options.object)) {
     OccupancyMap map;
-    Status s = OccupancyMap::load(options.object, &map);
+    Status s = inline_map ? OccupancyMap::from_blob(*inline_object->octomap, options.object, &map)
+                          : OccupancyMap::load(options.object, &map);
     if (!s.ok()) return s;
     if (map.occupied_leaf_count() == 0) return invalid("OctoMap '" + options.object + "' has no occupied voxel");
     std::vector<Eigen::Vector3d> points;
@@ -213,7 +215,8 @@ Status load_hand(const PlanOptions& options, HandModel* hand) {
 
 // Evaluates candidates [0, n) on `jobs` threads; stops taking new candidates when the context says
 // so. Returns how many were evaluated: always a prefix, since candidates are handed out in order
-// and every handed-out one is finished.
+// and a worker either finishes its run or marks its first unevaluated candidate (results past the
+// first mark are dropped).
 std::size_t evaluate_all(const std::vector<GraspCandidate>& candidates, detail::CandidateEvaluator& evaluator,
                          int jobs, const Context& ctx, std::vector<GraspRecord>* records, Status* error) {
   const std::size_t n = candidates.size();
@@ -222,25 +225,38 @@ std::size_t evaluate_all(const std::vector<GraspCandidate>& candidates, detail::
   std::atomic<std::size_t> done{0};
   std::atomic<bool> failed{false};
   std::mutex error_mutex;
+  // Candidates go out in runs of kChunk consecutive ones: the d_back variants of one approach are
+  // adjacent and share the executor's approach cache only on the same worker.
+  // A worker that stops inside its run marks where: the evaluated prefix ends at the first mark.
+  constexpr std::size_t kChunk = 8;
+  std::atomic<std::size_t> cut{n};
   auto worker = [&](int w) {
     for (;;) {
       if (ctx.stop() || failed.load()) return;
-      const std::size_t i = next.fetch_add(1);
-      if (i >= n) return;
-      const auto t0 = Clock::now();
-      GraspRecord rec;
-      try {
-        rec = evaluator.evaluate(candidates[i], w);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!failed.exchange(true)) {
-          *error = Status(StatusCode::kInternal, "evaluation of candidate " + std::to_string(i) + " failed: " + e.what());
+      const std::size_t first = next.fetch_add(kChunk);
+      if (first >= n) return;
+      for (std::size_t i = first; i < std::min(first + kChunk, n); ++i) {
+        if (i > first && (ctx.stop() || failed.load())) {
+          std::size_t c = cut.load();
+          while (i < c && !cut.compare_exchange_weak(c, i)) {
+          }
+          return;
         }
+        const auto t0 = Clock::now();
+        GraspRecord rec;
+        try {
+          rec = evaluator.evaluate(candidates[i], w);
+        } catch (const std::exception& e) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!failed.exchange(true)) {
+            *error = Status(StatusCode::kInternal, "evaluation of candidate " + std::to_string(i) + " failed: " + e.what());
+          }
+        }
+        rec.id = static_cast<std::int64_t>(i);
+        rec.time_ms = 1000.0 * seconds_since(t0);
+        (*records)[i] = std::move(rec);
+        ctx.emit("evaluation", done.fetch_add(1) + 1, n);
       }
-      rec.id = static_cast<std::int64_t>(i);
-      rec.time_ms = 1000.0 * seconds_since(t0);
-      (*records)[i] = std::move(rec);
-      ctx.emit("evaluation", done.fetch_add(1) + 1, n);
     }
   };
   std::vector<std::thread> threads;
@@ -248,16 +264,18 @@ std::size_t evaluate_all(const std::vector<GraspCandidate>& candidates, detail::
   for (int t = 1; t < count; ++t) threads.emplace_back(worker, t);
   worker(0);
   for (auto& t : threads) t.join();
-  const std::size_t evaluated = std::min(next.load(), n);
+  const std::size_t evaluated = std::min({next.load(), n, cut.load()});
   records->resize(evaluated);
   return evaluated;
 }
 
-// Robust quality of the best candidates by epsilon, then the K best by robust quality.
-void rank_top(const std::vector<GraspCandidate>& candidates, detail::CandidateEvaluator& evaluator,
+// Robust quality of the best candidates by epsilon, then the K best by robust quality. Stops
+// early (returns false, r->top ranks what was scored) when the context says so: the time budget
+// covers the ranking too.
+bool rank_top(const std::vector<GraspCandidate>& candidates, detail::CandidateEvaluator& evaluator,
               const PlanOptions& options, int jobs, const Context& ctx, PlanResult* r) {
   r->top.clear();
-  if (options.top <= 0 || options.robust_samples <= 0) return;
+  if (options.top <= 0 || options.robust_samples <= 0) return true;
   std::vector<std::int64_t> order;
   for (const GraspRecord& g : r->grasps) {
     if (g.force_closure) order.push_back(g.id);
@@ -269,7 +287,7 @@ void rank_top(const std::vector<GraspCandidate>& candidates, detail::CandidateEv
   std::atomic<std::size_t> next{0};
   auto worker = [&](int w) {
     for (;;) {
-      if (ctx.cancelled()) return;
+      if (ctx.stop()) return;
       const std::size_t k = next.fetch_add(1);
       if (k >= order.size()) return;
       const std::int64_t id = order[k];
@@ -294,6 +312,7 @@ void rank_top(const std::vector<GraspCandidate>& candidates, detail::CandidateEv
   });
   ranked.resize(std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(options.top)));
   r->top = ranked;
+  return next.load() >= order.size();
 }
 
 }  // namespace
@@ -516,13 +535,14 @@ Status plan_impl(const PlanOptions& options, PlanResult* r, const Context& ctx) 
   if (!eval_error.ok()) return eval_error;
   r->counts.evaluated = static_cast<std::int64_t>(evaluated);
   r->counts.force_closure = std::count_if(r->grasps.begin(), r->grasps.end(), [](const GraspRecord& g) { return g.force_closure; });
-  rank_top(set.candidates, *evaluator, options, jobs, ctx, r);
+  const bool ranked = rank_top(set.candidates, *evaluator, options, jobs, ctx, r);
   r->timing_s.evaluation = seconds_since(t0);
   r->timing_s.total = seconds_since(t_total);
   if (evaluated < set.candidates.size()) {
     return ctx.stop_status("evaluation (" + std::to_string(evaluated) + " of " + std::to_string(set.candidates.size()) +
                            " candidates evaluated)");
   }
+  if (!ranked) return ctx.stop_status("robust ranking of the top " + std::to_string(options.top) + " grasps");
   return Status();
 }
 

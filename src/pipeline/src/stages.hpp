@@ -30,9 +30,12 @@ namespace detail {
 /// PlanOptions::object: the mesh as the sender's loader produced it (unit scale and up axis already
 /// applied, in the object frame O) and the loader's warnings. PlanOptions::object then only names
 /// it (result "source", and the stem gives the name).
+/// With `octomap` set the object is that map (as octomap_server publishes it), parsed and loaded as
+/// plan() loads an OctoMap file, and `mesh` is unused.
 struct InlineObject {
   TriangleMesh mesh;
   std::vector<std::string> warnings;
+  const OctomapBlob* octomap = nullptr;
 };
 
 /// The object as every later stage needs it: a mesh (for OctoMaps the boundary of the occupied

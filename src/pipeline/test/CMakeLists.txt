@@ -26,6 +26,7 @@ medial_grasp_pipeline_test(test_cli_plan)
 medial_grasp_pipeline_test(test_cli_view)
 medial_grasp_pipeline_test(test_hand_geometry)
 medial_grasp_pipeline_test(test_frame_convention)
+medial_grasp_pipeline_test(test_time_budget)
 
 # The viewer in a real browser (issue 11): viewer/test/viewer_test.mjs plans the salt can coarsely,
 # writes its page and checks it in headless Debian Chromium through playwright-core (installed with
@@ -57,3 +58,5 @@ endfunction()
 medial_grasp_components_test(test_message_conversion)
 medial_grasp_components_test(test_result_assembler)
 medial_grasp_components_test(test_component_options)
+# Components drop bad DDS samples with a logged reason and a PlannerStatus error (issue 9).
+medial_grasp_components_test(test_component_bad_samples)

@@ -62,21 +62,21 @@ TEST_F(CliPlan, EveryPaperObjectWritesAValidResult) {
 }
 
 TEST_F(CliPlan, SameSeedSameResultWhateverTheThreadCount) {
-  ASSERT_EQ(run_cli("plan cup --quiet --seed 5 --jobs 1 --out a.json", dir_).code, 0);
-  ASSERT_EQ(run_cli("plan cup --quiet --seed 5 --jobs 2 --out b.json", dir_).code, 0);
+  ASSERT_EQ(run_cli("plan cup --quiet --resolution 0.02 --seed 5 --jobs 1 --out a.json", dir_).code, 0);
+  ASSERT_EQ(run_cli("plan cup --quiet --resolution 0.02 --seed 5 --jobs 2 --out b.json", dir_).code, 0);
   const Json a = load_json(dir_ / "a.json"), b = load_json(dir_ / "b.json");
   EXPECT_GT(a["grasps"].size(), 0u);
   EXPECT_EQ(without_timing(a), without_timing(b));
 }
 
 TEST_F(CliPlan, EpsilonIsRecomputableFromTheFile) {
-  // The baseline's 7904 candidates take minutes: a time budget keeps a (recomputable) prefix.
+  // The baseline's 7904 candidates at 1 cm take minutes: its rays 4 cm apart give ~500, all evaluated.
   for (const char* planner : {"medial", "surface-normal"}) {
     const std::string out = std::string("eps_") + planner + ".json";
     const bool baseline = std::string(planner) == "surface-normal";
     const auto r = run_cli(std::string("plan salt_can --quiet --planner ") + planner + " --out " + out +
-                               (baseline ? " --time-budget 20" : ""), dir_);
-    ASSERT_TRUE(r.code == 0 || (baseline && r.code == 1)) << r.err;
+                               (baseline ? " --baseline-spacing 0.04" : ""), dir_);
+    ASSERT_EQ(r.code, 0) << r.err;
     const Json doc = load_json(dir_ / out);
     const auto vec = [](const Json& v) { return Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>()); };
     const Eigen::Vector3d com = vec(doc["object"]["center_of_mass"]);
@@ -97,7 +97,7 @@ TEST_F(CliPlan, EpsilonIsRecomputableFromTheFile) {
 }
 
 TEST_F(CliPlan, ImageAndRenderViews) {
-  ASSERT_EQ(run_cli("plan salt_can --quiet --geometry --out g.json --image g7.png", dir_).code, 0);
+  ASSERT_EQ(run_cli("plan salt_can --quiet --resolution 0.02 --geometry --out g.json --image g7.png", dir_).code, 0);
   auto png = test_support::summarise_png((dir_ / "g7.png").string());
   ASSERT_TRUE(png.ok);
   EXPECT_EQ(png.width, 1024);
@@ -116,7 +116,7 @@ TEST_F(CliPlan, ImageAndRenderViews) {
     EXPECT_GT(png.colors, 30u) << view;
   }
   // Without --geometry the file has no medial axis: fig1 says so.
-  ASSERT_EQ(run_cli("plan salt_can --quiet --out plain.json", dir_).code, 0);
+  ASSERT_EQ(run_cli("plan salt_can --quiet --resolution 0.02 --out plain.json", dir_).code, 0);
   const auto r = run_cli("render plain.json --view fig1 --out none.png", dir_);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--geometry"), std::string::npos);
@@ -127,7 +127,7 @@ TEST_F(CliPlan, TableOnTwoObjects) {
   const fs::path out = dir_ / "table";
   fs::create_directories(out);
   // A time budget per plan keeps the test short; stopped rows keep their counts and say "timeout".
-  const auto r = run_cli("table --quiet --objects salt_can cup --planners medial surface-normal --time-budget 15 "
+  const auto r = run_cli("table --quiet --objects salt_can cup --planners medial surface-normal --time-budget 4 "
                          "--out table", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream csv(out / "table.csv");

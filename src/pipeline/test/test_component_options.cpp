@@ -25,6 +25,21 @@ TEST(ComponentOptions, LeaseShorterThanTwoHeartbeatsIsRejected) {
   EXPECT_EQ(o.validate().code(), mg::StatusCode::kInvalidInput);
 }
 
+TEST(ComponentOptions, TestDatagramLossNeedsLoopbackUdpOnlyAndAtMostNinetyPercent) {
+  mg::ComponentOptions o;
+  o.test_drop_percent = 40;
+  mg::Status s = o.validate();  // Shared memory on, every interface: the loss would be bypassed.
+  EXPECT_EQ(s.code(), mg::StatusCode::kInvalidInput);
+  EXPECT_NE(s.message().find("test_drop_percent"), std::string::npos) << s.message();
+  o.localhost_only = true;
+  o.shared_memory = false;
+  EXPECT_TRUE(o.validate().ok());
+  o.test_drop_percent = 91;
+  s = o.validate();
+  EXPECT_EQ(s.code(), mg::StatusCode::kInvalidInput);
+  EXPECT_NE(s.message().find("91"), std::string::npos) << s.message();
+}
+
 TEST(ComponentOptions, InstanceWithSlashIsRejected) {
   mg::ComponentOptions o;
   o.instance = "a/b";

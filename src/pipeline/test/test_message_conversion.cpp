@@ -272,6 +272,43 @@ TEST(MessageConversion, InlineMeshRoundTrip) {
   EXPECT_EQ(back.warnings, r.warnings);
 }
 
+TEST(MessageConversion, InlineOctomapRoundTripsInOctomapServersLayout) {
+  mg::PlanRequest r;
+  r.header = header();
+  r.options.object = "/data/scan.bt";
+  r.has_inline_octomap = true;
+  r.octomap.binary = true;
+  r.octomap.id = "OcTree";
+  r.octomap.resolution = 0.005;
+  r.octomap.data = std::string("\x00\xff\x7f\x80 bytes", 10);
+  msg::ObjectRequest m;
+  ASSERT_TRUE(mg::request_to_message(r, &m).ok());
+  EXPECT_EQ(m.source_kind(), msg::ObjectRequest_Constants::SOURCE_OCTOMAP);
+  EXPECT_TRUE(m.octomap().binary());
+  EXPECT_EQ(m.octomap().id().to_string(), "OcTree");
+  EXPECT_EQ(m.octomap().resolution(), 0.005);
+  ASSERT_EQ(m.octomap().data().size(), 10u);
+  EXPECT_EQ(m.octomap().data()[1], static_cast<std::int8_t>(-1));
+  mg::PlanRequest back;
+  ASSERT_TRUE(mg::request_from_message(m, &back).ok());
+  EXPECT_TRUE(back.has_inline_octomap);
+  EXPECT_FALSE(back.has_inline_mesh);
+  EXPECT_EQ(back.octomap.data, r.octomap.data);
+  EXPECT_EQ(back.octomap.id, "OcTree");
+  EXPECT_EQ(back.octomap.resolution, 0.005);
+  EXPECT_TRUE(back.octomap.binary);
+  // Empty data and a non-positive resolution are rejected before any parsing.
+  m.octomap().resolution(-1.0);
+  mg::Status s = mg::request_from_message(m, &back);
+  EXPECT_EQ(s.code(), mg::StatusCode::kInvalidInput);
+  EXPECT_NE(s.message().find("resolution"), std::string::npos) << s.message();
+  m.octomap().resolution(0.005);
+  m.octomap().data().clear();
+  s = mg::request_from_message(m, &back);
+  EXPECT_EQ(s.code(), mg::StatusCode::kInvalidInput);
+  EXPECT_NE(s.message().find("no data"), std::string::npos) << s.message();
+}
+
 TEST(MessageConversion, InlineMeshWithIndexOutOfRangeIsRejected) {
   mg::PlanRequest r;
   r.header = header();

@@ -26,6 +26,7 @@ std::string comparable(mg::PlanResult r) {
 TEST(Pipeline, ResultsDoNotDependOnTheThreadCount) {
   mg::PlanOptions o;
   o.object = "prismatic_box";
+  o.resolution = 0.02;  // coarse: the test is about threads, not the count
   o.jobs = 1;
   mg::PlanResult one, three;
   ASSERT_TRUE(mg::plan(o, &one).ok());
@@ -39,6 +40,7 @@ TEST(Pipeline, ResultsDoNotDependOnTheThreadCount) {
 TEST(Pipeline, ProgressReportsEveryStageInOrder) {
   mg::PlanOptions o;
   o.object = "salt_can";
+  o.resolution = 0.02;
   std::vector<std::string> stages;
   std::size_t last_done = 0, total = 0;
   mg::PlanResult r;

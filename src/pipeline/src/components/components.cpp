@@ -9,7 +9,11 @@
 #include <random>
 #include <tuple>
 
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
+
 #include "component_common.hpp"
+#include "component_health.hpp"
 
 namespace medial_grasp {
 namespace components {
@@ -23,14 +27,26 @@ dds::ParticipantOptions participant_options(const ComponentOptions& options, con
   p.participant_lease = std::chrono::milliseconds(3000);
   p.participant_announcement = std::chrono::milliseconds(1000);
   p.security = options.security;
+  if (options.test_drop_percent > 0) {
+    // The UDPv4 transport of participant_qos() becomes the test transport that drops datagrams.
+    const auto percent = static_cast<std::uint8_t>(options.test_drop_percent);
+    p.customize_qos = [percent](eprosima::fastdds::dds::DomainParticipantQos& qos) {
+      auto udp = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
+      udp->interfaceWhiteList.emplace_back("127.0.0.1");
+      udp->maxInitialPeersRange = dds::kLocalhostParticipants;
+      udp->percentageOfMessagesToDrop = percent;
+      qos.transport().user_transports.clear();
+      qos.transport().user_transports.push_back(udp);
+    };
+  }
   return p;
 }
 
 std::shared_ptr<dds::Participant> shared_participant(const ComponentOptions& options) {
   static std::mutex mutex;
-  static std::map<std::tuple<int, bool, bool>, std::weak_ptr<dds::Participant>> participants;
+  static std::map<std::tuple<int, bool, bool, int>, std::weak_ptr<dds::Participant>> participants;
   const int domain = options.domain_id >= 0 ? options.domain_id : dds::domain_id_from_environment(0);
-  const auto key = std::make_tuple(domain, options.localhost_only, options.shared_memory);
+  const auto key = std::make_tuple(domain, options.localhost_only, options.shared_memory, options.test_drop_percent);
   std::lock_guard<std::mutex> lock(mutex);
   std::shared_ptr<dds::Participant> p = participants[key].lock();
   if (!p) {
@@ -134,6 +150,7 @@ struct Registry {
       {"medial_analyzer", make_medial_analyzer},
       {"grasp_evaluator", make_grasp_evaluator},
       {"result_collector", make_result_collector},
+      {"health_monitor", make_health_monitor},
   };
 };
 
@@ -165,6 +182,12 @@ Status ComponentOptions::validate() const {
                std::to_string(heartbeat_ms));
   }
   if (request_filter.size() > 128) return bad("request_filter: longer than 128 characters");
+  if (test_drop_percent < 0 || test_drop_percent > 90) {
+    return bad("test_drop_percent: must be in [0, 90], got " + std::to_string(test_drop_percent));
+  }
+  if (test_drop_percent > 0 && (!localhost_only || shared_memory)) {
+    return bad("test_drop_percent: needs localhost_only and shared_memory off (--localhost --no-shm)");
+  }
   return Status();
 }
 

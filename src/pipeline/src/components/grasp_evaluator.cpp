@@ -4,8 +4,11 @@
 // live for r while its announcements on kTopicEvaluatorStatus (every heartbeat_ms, one per request
 // it holds) are younger than worker_lease_ms. When a worker dies or freezes its announcements stop,
 // the survivors' hashes move its unfinished candidates to them; every worker also reads
-// GraspResults and skips candidates already answered. Evaluation is therefore at-least-once (a
-// frozen worker that wakes up may repeat one) and the collector deduplicates.
+// GraspResults and skips candidates already answered. A worker whose own share is done helps: it
+// takes, from the end of the list, the unanswered candidates for which it ranks second (so helpers
+// never collide and the last worker is not waited for). Evaluation is therefore at-least-once (a
+// frozen worker that wakes up, or an owner meeting its helper, may repeat one) and the collector
+// deduplicates.
 
 #include <algorithm>
 #include <atomic>
@@ -28,6 +31,7 @@
 #include "component_common.hpp"
 #include "medial_grasp/interfaces/typed_publisher.hpp"
 #include "medial_grasp/interfaces/typed_subscriber.hpp"
+#include "medial_grasp/interfaces/write_retry.hpp"
 
 namespace medial_grasp::components {
 namespace {
@@ -57,8 +61,12 @@ struct Job {
   std::size_t remaining = 0;
   std::uint32_t evaluated_here = 0;
   std::uint64_t request_hash = 0;
-  // Work starts after two heartbeats, so that the peers working on the request are known.
+  // Work starts after two heartbeats, so that the peers working on the request are known, or
+  // earlier once every live evaluator has announced the request (peers_ready_locked).
   Clock::time_point start_after;
+  // The object is loaded (and the request announced) as soon as the job exists, during that wait.
+  bool load_tried = false;
+  Status load_status;
   // Loaded lazily on the work thread.
   std::unique_ptr<detail::LoadedPlan> loaded;
   std::unique_ptr<detail::CandidateEvaluator> evaluator;
@@ -94,6 +102,7 @@ class GraspEvaluator final : public Component {
       status_out_ = std::make_unique<dds::TypedPublisher<msg::PlannerStatusPubSubType>>(
           *participant_, dds::kTopicPlannerStatus, dds::QosProfile::kStatus);
       running_ = true;
+      started_at_ = Clock::now();
       requests_in_ = std::make_unique<dds::TypedSubscriber<msg::ObjectRequestPubSubType>>(
           *participant_, dds::kTopicObjectRequest, dds::QosProfile::kRequests,
           [this](const msg::ObjectRequest& m) { on_request(m); });
@@ -139,7 +148,9 @@ class GraspEvaluator final : public Component {
 
   void on_request(const msg::ObjectRequest& m) {
     PlanRequest request;
-    if (!request_from_message(m, &request).ok()) return;  // The sampler reports it.
+    if (Status s = request_from_message(m, &request); !s.ok()) {
+      return log_warning(name(), "ObjectRequest dropped: " + s.to_string());  // The sampler reports it.
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     cache_.put(request);
     for (auto it = pending_.begin(); it != pending_.end(); ++it) {
@@ -155,7 +166,9 @@ class GraspEvaluator final : public Component {
   void on_candidates(const msg::GraspCandidates& m) {
     MessageHeader header;
     CandidateList list;
-    if (!candidates_from_message(m, &header, &list).ok()) return;  // The collector reports it.
+    if (Status s = candidates_from_message(m, &header, &list); !s.ok()) {
+      return log_warning(name(), "GraspCandidates dropped: " + s.to_string());  // The collector reports it.
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     const std::string& id = header.request_id;
     if (jobs_.count(id) != 0 || finished_.count(id) != 0) return;
@@ -172,7 +185,9 @@ class GraspEvaluator final : public Component {
 
   void on_results(const msg::GraspResults& m) {
     MessageHeader header;
-    if (!header_from_message(m.header(), &header).ok()) return;
+    if (Status s = header_from_message(m.header(), &header); !s.ok()) {
+      return log_warning(name(), "GraspResults dropped: " + s.to_string());  // The collector reports it.
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = jobs_.find(header.request_id);
     if (it == jobs_.end()) return;
@@ -184,11 +199,14 @@ class GraspEvaluator final : public Component {
 
   void on_heartbeat(const msg::PlannerStatus& m) {
     PlannerStatusInfo info;
-    if (!status_from_message(m, &info).ok()) return;
+    if (Status s = status_from_message(m, &info); !s.ok()) {
+      return log_warning(name(), "PlannerStatus heartbeat dropped: " + s.to_string());
+    }
     if (info.header.frame_id == worker_id_) return;
     std::lock_guard<std::mutex> lock(mutex_);
     if (info.state == PlannerState::kRunning) {
       peers_[info.header.request_id][info.header.frame_id] = Clock::now();
+      lapsed_[info.header.request_id].erase(info.header.frame_id);  // Back (a frozen one woke up).
     } else {
       peers_[info.header.request_id].erase(info.header.frame_id);  // Leaving cleanly.
     }
@@ -236,6 +254,7 @@ class GraspEvaluator final : public Component {
     jobs_.erase(it);
     job_order_.erase(std::remove(job_order_.begin(), job_order_.end(), id), job_order_.end());
     peers_.erase(id);
+    lapsed_.erase(id);
     remember_finished_locked(id);
   }
 
@@ -254,6 +273,38 @@ class GraspEvaluator final : public Component {
     return true;
   }
 
+  // How many live peers rank above this worker for candidate c of `job` (0: it is the owner, 1: the
+  // runner-up), by the rendezvous hash of mine_locked().
+  int rank_locked(const Job& job, std::uint32_t c, Clock::time_point now) const {
+    const std::uint64_t key = mix(job.request_hash ^ mix(c));
+    const std::uint64_t own = mix(key ^ own_hash_);
+    const auto it = peers_.find(job.request.header.request_id);
+    if (it == peers_.end()) return 0;
+    const auto lease = std::chrono::milliseconds(options_.worker_lease_ms);
+    int above = 0;
+    for (const auto& [peer, heard] : it->second) {
+      if (now - heard > lease) continue;
+      const std::uint64_t h = mix(key ^ fnv1a(peer));
+      if (h > own || (h == own && peer > worker_id_)) ++above;
+    }
+    return above;
+  }
+
+  // True when this worker has listened for two heartbeats and every evaluator alive (announced on
+  // "*" within the lease) has announced `job`'s request: the assignment is then settled.
+  bool peers_ready_locked(const Job& job, Clock::time_point now) const {
+    if (now < started_at_ + std::chrono::milliseconds(2 * options_.heartbeat_ms)) return false;
+    const auto lease = std::chrono::milliseconds(options_.worker_lease_ms);
+    const auto alive = peers_.find("*");
+    const auto holding = peers_.find(job.request.header.request_id);
+    if (alive == peers_.end()) return true;
+    for (const auto& [peer, heard] : alive->second) {
+      if (now - heard > lease) continue;
+      if (holding == peers_.end() || holding->second.count(peer) == 0) return false;
+    }
+    return true;
+  }
+
   // ---- Work thread --------------------------------------------------------------------------
 
   void work() {
@@ -262,9 +313,34 @@ class GraspEvaluator final : public Component {
       std::shared_ptr<Job> job;
       std::uint32_t candidate = 0;
       const auto now = Clock::now();
+      std::shared_ptr<Job> to_load;
+      for (const std::string& id : job_order_) {
+        if (!jobs_.at(id)->load_tried) to_load = jobs_.at(id);
+        if (to_load) break;
+      }
+      if (to_load) {
+        // A new job: tell the peers at once that this worker holds it, then load its object while
+        // they announce themselves.
+        to_load->load_tried = true;
+        PlannerStatusInfo hello;
+        hello.header.request_id = to_load->request.header.request_id;
+        hello.header.frame_id = worker_id_;
+        hello.header.seq = ++seq_;
+        hello.state = PlannerState::kRunning;
+        hello.stage = "evaluation";
+        hello.candidates_generated = static_cast<std::uint32_t>(to_load->list.candidates.size());
+        lock.unlock();
+        msg::PlannerStatus m;
+        status_to_message(hello, &m);
+        heartbeat_out_->publish(m);
+        const Status s = load(*to_load);
+        lock.lock();
+        to_load->load_status = s;
+        continue;
+      }
       for (const std::string& id : job_order_) {
         const auto& j = jobs_.at(id);
-        if (now < j->start_after) continue;
+        if (now < j->start_after && !peers_ready_locked(*j, now)) continue;
         for (std::uint32_t c = 0; c < j->done.size(); ++c) {
           if (!j->done[c] && mine_locked(*j, c, now)) {
             job = j;
@@ -274,6 +350,20 @@ class GraspEvaluator final : public Component {
         }
         if (job) break;
       }
+      // Own share done: help a live owner from the end of its list (owners work upwards), only
+      // with the candidates this worker is the runner-up for, so that helpers do not collide. At
+      // most the candidate where owner and helper meet is evaluated twice (the collector keeps one).
+      for (auto id = job_order_.begin(); !job && id != job_order_.end(); ++id) {
+        const auto& j = jobs_.at(*id);
+        if (now < j->start_after && !peers_ready_locked(*j, now)) continue;
+        for (std::uint32_t c = static_cast<std::uint32_t>(j->done.size()); c-- > 0;) {
+          if (!j->done[c] && rank_locked(*j, c, now) == 1) {
+            job = j;
+            candidate = c;
+            break;
+          }
+        }
+      }
       if (!job) {
         // Nothing of ours: wait for data, or for a peer's lease to lapse.
         cv_.wait_for(lock, std::chrono::milliseconds(std::max(10, options_.heartbeat_ms / 2)));
@@ -282,6 +372,8 @@ class GraspEvaluator final : public Component {
       lock.unlock();
       Status s = evaluate(*job, candidate);
       lock.lock();
+      // Stopping while a write waited: leave the candidate to the others (no failure to report).
+      if (s.code() == StatusCode::kCancelled && !running_) break;
       if (!s.ok()) {
         // The request cannot be evaluated here: report it and drop it.
         const std::string id = job->request.header.request_id;
@@ -301,6 +393,7 @@ class GraspEvaluator final : public Component {
 
   // Loads the job's object on first use, evaluates one candidate and publishes its outcome.
   Status evaluate(Job& job, std::uint32_t c) {
+    if (!job.load_status.ok()) return job.load_status;
     if (!job.evaluator) {
       Status s = load(job);
       if (!s.ok()) return s;
@@ -325,22 +418,23 @@ class GraspEvaluator final : public Component {
     if (options_.verbose) {
       std::fprintf(stderr, "%s: request %s candidate %u\n", worker_id_.c_str(), header.request_id.c_str(), c);
     }
-    // A reliable KEEP_ALL history full of samples a frozen reader never acknowledges refuses
-    // writes until that reader's participant lease (3 s) lapses: retry for a while.
-    Status s = results_out_->publish(out);
-    for (int attempt = 0; !s.ok() && attempt < 10; ++attempt) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(500));
-      s = results_out_->publish(out);
-    }
-    return s;
+    // A reliable KEEP_ALL history full of samples a slow or frozen reader has not acknowledged
+    // refuses writes (until it catches up, or its participant lease of 3 s lapses): retry with
+    // backoff; a write still refused after 15 s fails the request with a report (never dropped).
+    dds::WriteRetryPolicy retry;
+    retry.give_up_after = std::chrono::milliseconds(15000);
+    return dds::publish_with_retry(*results_out_, out, retry, nullptr, [this] {
+      std::lock_guard<std::mutex> lock(mutex_);
+      return !running_;
+    });
   }
 
   Status load(Job& job) {
     const PlanOptions& options = job.request.options;
     auto loaded = std::make_unique<detail::LoadedPlan>();
-    detail::InlineObject inline_object{job.request.mesh, job.request.warnings};
+    detail::InlineObject inline_object{job.request.mesh, job.request.warnings, job.request.has_inline_octomap ? &job.request.octomap : nullptr};
     PlanResult scratch;
-    Status s = detail::load_stage(options, job.request.has_inline_mesh ? &inline_object : nullptr, loaded.get(), &scratch);
+    Status s = detail::load_stage(options, job.request.has_inline_mesh || job.request.has_inline_octomap ? &inline_object : nullptr, loaded.get(), &scratch);
     if (!s.ok()) return s;
     // The object properties the evaluator needs (centre of mass, max radius, support height): of
     // the mesh, or for OctoMaps of the map's samples, exactly as the sampling stage gives them.
@@ -366,10 +460,41 @@ class GraspEvaluator final : public Component {
     info.errors.push_back(status.to_string());
     msg::PlannerStatus m;
     status_to_message(info, &m);
-    status_out_->publish(m);
+    const Status published = status_out_->publish(m);
+    if (!published.ok()) log_warning(name(), "cannot report the failure: " + published.to_string());
   }
 
   // ---- Heartbeat thread ---------------------------------------------------------------------
+
+  // Logs each peer whose lease lapsed while it held unfinished candidates of a job here (the
+  // moment its candidates move to the live workers: mine_locked() no longer counts it) and wakes
+  // the work thread. Returns when the next lease of a live peer lapses (max() when none).
+  Clock::time_point report_lapses_locked() {
+    const auto now = Clock::now();
+    const auto lease = std::chrono::milliseconds(options_.worker_lease_ms);
+    Clock::time_point next = Clock::time_point::max();
+    bool lapsed = false;
+    for (auto& [request_id, peers] : peers_) {
+      if (jobs_.count(request_id) == 0) continue;
+      for (const auto& [peer, heard] : peers) {
+        if (now - heard <= lease) {
+          next = std::min(next, heard + lease + std::chrono::milliseconds(1));
+          continue;
+        }
+        if (!lapsed_[request_id].insert(peer).second) continue;
+        lapsed = true;
+        const auto silent = std::chrono::duration_cast<std::chrono::milliseconds>(now - heard).count();
+        const auto wall = std::chrono::duration_cast<std::chrono::milliseconds>(
+                              std::chrono::system_clock::now().time_since_epoch()).count();
+        std::fprintf(stderr, "%s: worker %s lapsed (silent %lld ms, lease %d ms): its candidates of request %s are "
+                     "reassigned at %lld ms since epoch\n", worker_id_.c_str(), peer.c_str(),
+                     static_cast<long long>(silent), options_.worker_lease_ms, request_id.c_str(),
+                     static_cast<long long>(wall));
+      }
+    }
+    if (lapsed) cv_.notify_all();
+    return next;
+  }
 
   void beat() {
     std::unique_lock<std::mutex> lock(mutex_);
@@ -395,10 +520,16 @@ class GraspEvaluator final : public Component {
         b.header.seq = ++beat_seq_;
         msg::PlannerStatus m;
         status_to_message(b, &m);
-        heartbeat_out_->publish(m);
+        const Status published = heartbeat_out_->publish(m);  // KEEP_LAST: the next beat follows.
+        if (!published.ok()) log_warning(name(), published.to_string());
       }
       lock.lock();
-      cv_beat_.wait_for(lock, std::chrono::milliseconds(options_.heartbeat_ms), [&] { return !running_; });
+      // Sleep until the next beat or the next lease of a peer to lapse, whichever comes first.
+      const auto next_beat = Clock::now() + std::chrono::milliseconds(options_.heartbeat_ms);
+      for (auto wake = std::min(next_beat, report_lapses_locked()); running_ && Clock::now() < next_beat;
+           wake = std::min(next_beat, report_lapses_locked())) {
+        cv_beat_.wait_until(lock, wake, [&] { return !running_; });
+      }
     }
     // Leaving cleanly: the others need not wait for the lease.
     PlannerStatusInfo bye;
@@ -433,11 +564,13 @@ class GraspEvaluator final : public Component {
   std::condition_variable cv_;
   std::condition_variable cv_beat_;
   bool running_ = false;
+  Clock::time_point started_at_;
   RequestCache cache_;
   std::map<std::string, std::shared_ptr<Job>> jobs_;
   std::vector<std::string> job_order_;
   std::deque<std::pair<MessageHeader, CandidateList>> pending_;
   std::map<std::string, std::map<std::string, Clock::time_point>> peers_;
+  std::map<std::string, std::set<std::string>> lapsed_;  // Peers reported lapsed, per request.
   std::set<std::string> finished_;
   std::deque<std::string> finished_order_;
   std::atomic<std::uint64_t> seq_{0};

@@ -99,7 +99,9 @@ class MedialAnalyzer final : public Component {
 
   void on_request(const msg::ObjectRequest& m) {
     PlanRequest request;
-    if (!request_from_message(m, &request).ok()) return;  // The sampler reports it.
+    if (Status s = request_from_message(m, &request); !s.ok()) {
+      return log_warning(name(), "ObjectRequest dropped: " + s.to_string());  // The sampler reports it.
+    }
     cache_.put(request);
     for (auto it = pending_.begin(); it != pending_.end(); ++it) {
       if (it->header.request_id == request.header.request_id) {
@@ -135,9 +137,9 @@ class MedialAnalyzer final : public Component {
     header.object_id = samples_header.object_id;
     const PlanOptions& options = request.options;
     detail::LoadedPlan loaded;
-    detail::InlineObject inline_object{request.mesh, request.warnings};
+    detail::InlineObject inline_object{request.mesh, request.warnings, request.has_inline_octomap ? &request.octomap : nullptr};
     PlanResult scratch;
-    Status s = detail::load_stage(options, request.has_inline_mesh ? &inline_object : nullptr, &loaded, &scratch);
+    Status s = detail::load_stage(options, request.has_inline_mesh || request.has_inline_octomap ? &inline_object : nullptr, &loaded, &scratch);
     if (!s.ok()) return fail(header, s);
     MedialAxis axis;
     CandidateSet set;

@@ -15,6 +15,7 @@
 #include <medial_grasp_interfaces/msg/Header.h>
 #include <medial_grasp_interfaces/msg/MedialAxis.h>
 #include <medial_grasp_interfaces/msg/ObjectRequest.h>
+#include <medial_grasp_interfaces/msg/Octomap.h>
 #include <medial_grasp_interfaces/msg/PlannerStatus.h>
 #include <medial_grasp_interfaces/msg/SliceStructures.h>
 #include <medial_grasp_interfaces/msg/SurfaceSamples.h>
@@ -227,6 +228,20 @@ Status request_to_message(const PlanRequest& request, msg::ObjectRequest* out) {
     for (const auto& f : mesh.faces) {
       for (int k = 0; k < 3; ++k) t.push_back(static_cast<std::uint32_t>(f[k]));
     }
+  } else if (request.has_inline_octomap) {
+    m.source_kind(msg::ObjectRequest_Constants::SOURCE_OCTOMAP);
+    const OctomapBlob& map = request.octomap;
+    if (map.data.size() > dds::kMaxOctomapBytes) {
+      return invalid("OctoMap of '" + o.object + "': " + std::to_string(map.data.size()) + " bytes exceed the request bound");
+    }
+    m.octomap().binary(map.binary);
+    try {
+      set_bounded(map.id, "Octomap.id", &m.octomap().id());
+    } catch (const std::invalid_argument& e) {
+      return invalid(e.what());
+    }
+    m.octomap().resolution(map.resolution);
+    m.octomap().data().assign(map.data.begin(), map.data.end());
   } else {
     m.source_kind(msg::ObjectRequest_Constants::SOURCE_PATH);
   }
@@ -311,8 +326,21 @@ Status request_from_message(const msg::ObjectRequest& in, PlanRequest* out) {
       r.has_inline_mesh = true;
       break;
     }
-    case msg::ObjectRequest_Constants::SOURCE_OCTOMAP:
-      return invalid(where + "inline OctoMaps are not supported yet (send the .bt/.ot path)");
+    case msg::ObjectRequest_Constants::SOURCE_OCTOMAP: {
+      const auto& map = in.octomap();
+      if (map.data().empty()) return invalid(where + "octomap: no data");
+      if (map.data().size() > dds::kMaxOctomapBytes) return invalid(where + "octomap: data larger than the bound");
+      if (!std::isfinite(map.resolution()) || !(map.resolution() > 0.0)) {
+        return invalid(where + "octomap: resolution " + std::to_string(map.resolution()) + " is not positive");
+      }
+      r.octomap.id = map.id().to_string();
+      if (r.octomap.id.empty() || !printable(r.octomap.id)) return invalid(where + "octomap: empty or non-printable id");
+      r.octomap.binary = map.binary();
+      r.octomap.resolution = map.resolution();
+      r.octomap.data.assign(reinterpret_cast<const char*>(map.data().data()), map.data().size());
+      r.has_inline_octomap = true;
+      break;
+    }
     default:
       return invalid(where + "source_kind " + std::to_string(in.source_kind()) + " is unknown");
   }

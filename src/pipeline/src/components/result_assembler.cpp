@@ -78,7 +78,9 @@ Status ResultAssembler::build(double total_s, PlanResult* out) const {
     inline_object.mesh = request_->mesh;
     inline_object.warnings = request_->warnings;
   }
-  Status s = detail::load_stage(options, request_->has_inline_mesh ? &inline_object : nullptr, &loaded, &r);
+  if (request_->has_inline_octomap) inline_object.octomap = &request_->octomap;
+  const bool has_inline = request_->has_inline_mesh || request_->has_inline_octomap;
+  Status s = detail::load_stage(options, has_inline ? &inline_object : nullptr, &loaded, &r);
   if (!s.ok()) return s;
   detail::set_object_info(properties_, &r.object);
   r.counts.samples = static_cast<std::int64_t>(*samples_);

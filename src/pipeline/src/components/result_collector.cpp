@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 
 #include <medial_grasp_interfaces/msg/GraspCandidatesPubSubTypes.h>
@@ -110,6 +111,8 @@ class ResultCollector final : public Component {
   struct Entry {
     ResultAssembler assembler;
     Clock::time_point started = Clock::now();
+    // When the candidates arrived: the evaluation span ends with the last outcome.
+    std::optional<Clock::time_point> candidates_at;
   };
 
   // Queues the handling of a sample unless the filter excludes its request (cheap check on the
@@ -161,7 +164,8 @@ class ResultCollector final : public Component {
     if (!final_status.ok()) info.errors.push_back(final_status.to_string());
     msg::PlannerStatus m;
     status_to_message(info, &m);
-    status_out_->publish(m);
+    const Status published = status_out_->publish(m);
+    if (!published.ok()) log_warning(name(), "request '" + id + "': cannot publish its status: " + published.to_string());
     if (options_.on_result) options_.on_result(id, final_status, r);
   }
 
@@ -171,15 +175,18 @@ class ResultCollector final : public Component {
     PlanResult result;
     const double total = std::chrono::duration<double>(Clock::now() - it->second.started).count();
     const Status s = it->second.assembler.build(total, &result);
+    // timing_s.evaluation: candidates to last outcome, as seen here (benchmarks of the evaluators).
+    if (it->second.candidates_at) {
+      result.timing_s.evaluation = std::chrono::duration<double>(Clock::now() - *it->second.candidates_at).count();
+    }
     finish(id, s, &result);
   }
 
   void bad_sample(const msg::Header& h, const Status& s) {
+    log_warning(name(), "sample dropped: " + s.to_string());
     MessageHeader header;
     if (header_from_message(h, &header).ok() && open_.count(header.request_id) != 0) {
       finish(header.request_id, s, nullptr);
-    } else {
-      log_warning(name(), s.to_string());
     }
   }
 
@@ -187,6 +194,7 @@ class ResultCollector final : public Component {
     PlanRequest request;
     Status s = request_from_message(m, &request);
     if (!s.ok()) {
+      log_warning(name(), "ObjectRequest dropped: " + s.to_string());
       MessageHeader header;
       if (header_from_message(m.header(), &header).ok() && entry(header.request_id) != nullptr) {
         finish(header.request_id, s, nullptr);
@@ -241,6 +249,7 @@ class ResultCollector final : public Component {
     if (e == nullptr) return;
     s = e->assembler.set_candidates(list);
     if (!s.ok()) return finish(header.request_id, s, nullptr);
+    if (!e->candidates_at) e->candidates_at = Clock::now();
     check(header.request_id);
   }
 
@@ -257,15 +266,21 @@ class ResultCollector final : public Component {
       s = grasp_result_from_message(r, &id, &outcome);
       bool added = false;
       if (s.ok()) s = e->assembler.add_result(id, outcome, &added);
-      if (!s.ok()) return finish(header.request_id, Status(s.code(), "request '" + header.request_id + "': " + s.message()), nullptr);
+      if (!s.ok()) {
+        log_warning(name(), "GraspResults dropped: " + s.to_string());
+        return finish(header.request_id, Status(s.code(), "request '" + header.request_id + "': " + s.message()), nullptr);
+      }
     }
     check(header.request_id);
   }
 
   void on_status(const msg::PlannerStatus& m) {
     PlannerStatusInfo info;
-    if (!status_from_message(m, &info).ok()) return;
+    if (Status s = status_from_message(m, &info); !s.ok()) {
+      return log_warning(name(), "PlannerStatus dropped: " + s.to_string());
+    }
     if (info.state != PlannerState::kFailed || info.stage == "collection") return;
+    if (info.header.request_id == "*") return;  // A component's liveness, not a request's outcome.
     if (finished_.count(info.header.request_id) != 0) return;
     if (entry(info.header.request_id) == nullptr) return;
     std::string message = info.stage + " failed";

@@ -11,6 +11,7 @@
 
 #include "../stages.hpp"
 #include "component_common.hpp"
+#include "component_health.hpp"
 #include "medial_grasp/interfaces/typed_publisher.hpp"
 #include "medial_grasp/interfaces/typed_subscriber.hpp"
 
@@ -29,7 +30,8 @@ class SurfaceSampler final : public Component {
   std::vector<TopicInfo> topics() const override {
     return {{dds::kTopicObjectRequest, ros_type("ObjectRequest"), dds::QosProfile::kRequests, false},
             {dds::kTopicSurfaceSamples, ros_type("SurfaceSamples"), dds::QosProfile::kLargeSamples, true},
-            {dds::kTopicPlannerStatus, ros_type("PlannerStatus"), dds::QosProfile::kStatus, true}};
+            {dds::kTopicPlannerStatus, ros_type("PlannerStatus"), dds::QosProfile::kStatus, true},
+            {kTopicSamplerStatus, ros_type("PlannerStatus"), dds::QosProfile::kHeartbeat, true}};
   }
 
   Status start() override {
@@ -41,6 +43,8 @@ class SurfaceSampler final : public Component {
           *participant_, dds::kTopicSurfaceSamples, dds::QosProfile::kLargeSamples);
       status_ = std::make_unique<dds::TypedPublisher<msg::PlannerStatusPubSubType>>(
           *participant_, dds::kTopicPlannerStatus, dds::QosProfile::kStatus);
+      beacon_.start(*participant_, kTopicSamplerStatus,
+                    unique_instance_id(options_.instance.empty() ? "sampler" : options_.instance));
       thread_.start();
       requests_ = std::make_unique<dds::TypedSubscriber<msg::ObjectRequestPubSubType>>(
           *participant_, dds::kTopicObjectRequest, dds::QosProfile::kRequests,
@@ -55,6 +59,7 @@ class SurfaceSampler final : public Component {
   void stop() override {
     requests_.reset();
     thread_.stop();
+    beacon_.stop();
     status_.reset();
     samples_.reset();
     participant_.reset();
@@ -71,7 +76,8 @@ class SurfaceSampler final : public Component {
     info.errors.push_back(status.to_string());
     msg::PlannerStatus m;
     status_to_message(info, &m);
-    status_->publish(m);
+    const Status published = status_->publish(m);
+    if (!published.ok()) log_warning(name(), "cannot report the failure: " + published.to_string());
   }
 
   void handle(const msg::ObjectRequest& m) {
@@ -94,9 +100,9 @@ class SurfaceSampler final : public Component {
       seen_order_.pop_front();
     }
     detail::LoadedPlan loaded;
-    detail::InlineObject inline_object{request.mesh, request.warnings};
+    detail::InlineObject inline_object{request.mesh, request.warnings, request.has_inline_octomap ? &request.octomap : nullptr};
     PlanResult scratch;
-    s = detail::load_stage(request.options, request.has_inline_mesh ? &inline_object : nullptr, &loaded, &scratch);
+    s = detail::load_stage(request.options, request.has_inline_mesh || request.has_inline_octomap ? &inline_object : nullptr, &loaded, &scratch);
     SurfaceSamples samples;
     if (s.ok()) s = detail::sampling_stage(request.options, loaded, &samples);
     if (s.ok() && !(samples.max_radius > 0.0)) {
@@ -119,6 +125,7 @@ class SurfaceSampler final : public Component {
   std::shared_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::TypedPublisher<msg::SurfaceSamplesPubSubType>> samples_;
   std::unique_ptr<dds::TypedPublisher<msg::PlannerStatusPubSubType>> status_;
+  StatusBeacon beacon_;
   TaskThread thread_;
   std::unique_ptr<dds::TypedSubscriber<msg::ObjectRequestPubSubType>> requests_;
   std::set<std::string> seen_;

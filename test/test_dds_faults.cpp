@@ -1,0 +1,367 @@
+// Faults and load over DDS (issue 9), loopback only, DDS domains 221-229 (one per test):
+//  - a burst of 10 000 GraspResults to a slow subscriber loses none, every refused write is
+//    retried (dds::publish_with_retry), and a write that can never go through is reported;
+//  - a SIGSTOPped SurfaceSampler is reported (PlannerStatus FAILED, stage "liveliness", naming it)
+//    by the health_monitor within its status deadline + 100 ms;
+//  - a SIGKILLed GraspEvaluator is detected by the others (its candidates reassigned) within
+//    1.5 x its lease, and the request completes with every candidate exactly once.
+// Measured figures are printed as "[ measured ]" lines.
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <medial_grasp_interfaces/msg/GraspResultsPubSubTypes.h>
+#include <medial_grasp_interfaces/msg/PlannerStatusPubSubTypes.h>
+
+#include "medial_grasp/interfaces/participant.hpp"
+#include "medial_grasp/interfaces/qos.hpp"
+#include "medial_grasp/interfaces/typed_subscriber.hpp"
+#include "medial_grasp/pipeline/components.hpp"
+
+namespace fs = std::filesystem;
+namespace dds = medial_grasp::dds;
+namespace msg = medial_grasp_interfaces::msg;
+using Json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+const std::string kCli = MEDIAL_GRASP_CLI;
+const std::string kBurstPeer = MEDIAL_GRASP_BURST_PEER;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("mg_faults_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+long long wall_ms() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+double ms_since(Clock::time_point t0, Clock::time_point t1) {
+  return std::chrono::duration<double, std::milli>(t1 - t0).count();
+}
+
+// A child process running `command` (a program and its arguments, shell-quoted by the caller)
+// with stdout and stderr in `log`.
+class Child {
+ public:
+  Child(const std::string& command, const fs::path& log) : log_(log) {
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      const std::string cmd = "exec " + command + " >'" + log.string() + "' 2>&1";
+      ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+  }
+  ~Child() {
+    if (pid_ > 0 && !exited_) {
+      ::kill(pid_, SIGCONT);
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+  std::string log() const { return read_text(log_); }
+  int occurrences(const std::string& text) const {
+    const std::string s = log();
+    int n = 0;
+    for (std::size_t p = s.find(text); p != std::string::npos; p = s.find(text, p + 1)) ++n;
+    return n;
+  }
+  bool wait_for(const std::string& text, std::chrono::seconds timeout, int count = 1) const {
+    const auto deadline = Clock::now() + timeout;
+    while (Clock::now() < deadline) {
+      if (occurrences(text) >= count) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return false;
+  }
+  void signal(int sig) const { ::kill(pid_, sig); }
+  // Waits for the exit; the exit status, or -1 on timeout or death by a signal.
+  int wait(std::chrono::seconds timeout) {
+    const auto deadline = Clock::now() + timeout;
+    while (Clock::now() < deadline) {
+      int status = 0;
+      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        exited_ = true;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return -1;
+  }
+  int interrupt() {
+    signal(SIGINT);
+    return wait(std::chrono::seconds(20));
+  }
+  void kill_now() {
+    signal(SIGKILL);
+    wait(std::chrono::seconds(10));
+  }
+
+ private:
+  fs::path log_;
+  pid_t pid_ = -1;
+  bool exited_ = false;
+};
+
+std::string cli(const std::string& args) { return "'" + kCli + "' " + args; }
+std::string dds_flags(int domain) { return " --localhost --domain " + std::to_string(domain); }
+
+dds::ParticipantOptions test_participant(int domain, bool shared_memory) {
+  dds::ParticipantOptions o;
+  o.domain_id = domain;
+  o.name = "medial_grasp_faults_test";
+  o.localhost_only = true;
+  o.shared_memory = shared_memory;
+  return o;
+}
+
+// ---- Burst -------------------------------------------------------------------------------------
+
+constexpr int kBurstCount = 10000;
+
+TEST(DdsFaults, BurstOfTenThousandResultsToASlowSubscriberLosesNone) {
+  const fs::path dir = temp_dir("burst");
+  dds::Participant participant(test_participant(221, false));
+  dds::TypedSubscriber<msg::GraspResultsPubSubType> subscriber(participant, dds::kTopicGraspResults,
+                                                               dds::QosProfile::kResults);
+  Child peer("'" + kBurstPeer + "' 221 " + std::to_string(kBurstCount) + " 30000", dir / "peer.log");
+  ASSERT_TRUE(subscriber.wait_for_match(std::chrono::seconds(30))) << peer.log();
+  // Slow: nothing taken for 1.5 s (longer than the profile's 1 s max_blocking_time, so the full
+  // 256-sample histories make writes fail), then 1 ms asleep after every 20 samples and another
+  // 1.5 s stall half way.
+  const auto t0 = Clock::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  int received = 0;
+  int out_of_order = 0;
+  medial_grasp::Status status;
+  while (received < kBurstCount) {
+    msg::GraspResults sample;
+    status = subscriber.take_next(&sample, std::chrono::seconds(20));
+    if (!status.ok()) break;
+    if (sample.results().size() != 1 || sample.results()[0].candidate_id() != static_cast<std::uint32_t>(received) ||
+        sample.header().request_id().to_string() != "burst") {
+      ++out_of_order;
+    }
+    ++received;
+    if (received % 20 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (received == kBurstCount / 2) std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  }
+  const double burst_ms = ms_since(t0, Clock::now());
+  const int exit_code = peer.wait(std::chrono::seconds(90));
+  ASSERT_TRUE(status.ok()) << status.to_string() << " after " << received << " samples; " << peer.log();
+  EXPECT_EQ(received, kBurstCount);
+  EXPECT_EQ(out_of_order, 0) << "samples lost, repeated or out of order";
+  EXPECT_EQ(exit_code, 0) << peer.log();
+  std::smatch m;
+  const std::string log = peer.log();
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("wrote (\\d+) in (\\d+) ms, (\\d+) writes refused"))) << log;
+  EXPECT_EQ(std::stoi(m[1]), kBurstCount);
+  // The stalls really filled the history: writes were refused, and every one was retried.
+  EXPECT_GT(std::stoll(m[3]), 0) << log;
+  std::printf("[ measured ] burst of %d results to a slow subscriber: all received in %.0f ms (3 s of it stalled), "
+              "%s writes refused and retried, publisher busy %s ms\n",
+              kBurstCount, burst_ms, m[3].str().c_str(), m[2].str().c_str());
+}
+
+TEST(DdsFaults, AWriteNoSubscriberAcknowledgesIsReportedNotDropped) {
+  // A subscriber that stays matched but never takes: its history fills (256), stops
+  // acknowledging, the writer's history fills behind it; publish_with_retry gives up after 2 s and
+  // the publisher reports which sample it could not write.
+  const fs::path dir = temp_dir("stuck");
+  dds::Participant participant(test_participant(223, false));
+  dds::TypedSubscriber<msg::GraspResultsPubSubType> subscriber(participant, dds::kTopicGraspResults,
+                                                               dds::QosProfile::kResults);
+  Child peer("'" + kBurstPeer + "' 223 " + std::to_string(kBurstCount) + " 2000", dir / "peer.log");
+  ASSERT_TRUE(subscriber.wait_for_match(std::chrono::seconds(30))) << peer.log();
+  EXPECT_EQ(peer.wait(std::chrono::seconds(60)), 4) << peer.log();
+  const std::string log = peer.log();
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("sample (\\d+) not written: timeout: write on (\\S+) refused"))) << log;
+  const int failed_at = std::stoi(m[1]);
+  EXPECT_EQ(m[2].str(), dds::kTopicGraspResults);
+  const auto limits = dds::qos_settings(dds::QosProfile::kResults);
+  // Both histories (reader's and writer's) full, nothing more.
+  EXPECT_GE(failed_at, limits.max_samples);
+  EXPECT_LE(failed_at, 2 * limits.max_samples + 1);
+  std::printf("[ measured ] stuck subscriber: write of sample %d reported after the 2 s retry budget\n", failed_at);
+}
+
+// ---- Frozen sampler --------------------------------------------------------------------------
+
+struct StatusEvent {
+  Clock::time_point at;
+  std::uint8_t state = 0;
+  std::string stage;
+  std::string frame_id;
+  std::string object_id;
+  std::string error;
+};
+
+TEST(DdsFaults, FrozenSamplerIsReportedWithinItsStatusDeadline) {
+  constexpr int kDomain = 224;
+  const fs::path dir = temp_dir("sigstop");
+  // UDP only: over shared memory, the frozen sampler stops draining the domain's shared-memory
+  // discovery port and a writer to that port waits for Fast DDS's 1 s port health check, which
+  // once delayed the monitor's (on-time) status by 0.77 s.
+  dds::Participant participant(test_participant(kDomain, false));
+  std::mutex mutex;
+  std::vector<StatusEvent> events;
+  std::string sampler_id;
+  std::atomic<int> beats{0};
+  dds::TypedSubscriber<msg::PlannerStatusPubSubType> statuses(
+      participant, dds::kTopicPlannerStatus, dds::QosProfile::kStatus, [&](const msg::PlannerStatus& m) {
+        StatusEvent e;
+        e.at = Clock::now();
+        e.state = m.state();
+        e.stage = m.stage().to_string();
+        e.frame_id = m.header().frame_id().to_string();
+        e.object_id = m.header().object_id().to_string();
+        if (!m.errors().empty()) e.error = m.errors().front();
+        std::lock_guard<std::mutex> lock(mutex);
+        events.push_back(e);
+      });
+  dds::TypedSubscriber<msg::PlannerStatusPubSubType> sampler_beats(
+      participant, medial_grasp::kTopicSamplerStatus, dds::QosProfile::kHeartbeat, [&](const msg::PlannerStatus& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        sampler_id = m.header().frame_id().to_string();
+        ++beats;
+      });
+  Child sampler(cli("serve --components surface_sampler --instance frozen_sampler --no-shm" + dds_flags(kDomain)),
+                dir / "sampler.log");
+  Child monitor(cli("serve --components health_monitor --no-shm" + dds_flags(kDomain)), dir / "monitor.log");
+  ASSERT_TRUE(sampler.wait_for("serving", std::chrono::seconds(30))) << sampler.log();
+  ASSERT_TRUE(monitor.wait_for("serving", std::chrono::seconds(30))) << monitor.log();
+  ASSERT_TRUE(statuses.wait_for_match(std::chrono::seconds(30))) << "the monitor's status writer never matched";
+  ASSERT_TRUE(sampler_beats.wait_for_match(std::chrono::seconds(30))) << "the sampler's beat writer never matched";
+  // Discovery between the sampler and the monitor: the monitor hears beats once they flow to us
+  // too; give it a second of them.
+  for (const auto deadline = Clock::now() + std::chrono::seconds(30); beats.load() < 10 && Clock::now() < deadline;) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_GE(beats.load(), 10) << sampler.log();
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+
+  const auto stopped = Clock::now();
+  sampler.signal(SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  sampler.signal(SIGCONT);
+  const auto resumed = Clock::now();
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+
+  std::lock_guard<std::mutex> lock(mutex);
+  const StatusEvent* missed = nullptr;
+  const StatusEvent* recovered = nullptr;
+  for (const StatusEvent& e : events) {
+    if (e.stage != "liveliness") continue;
+    if (missed == nullptr && e.at > stopped && e.state == 3 /* FAILED */) missed = &e;
+    if (recovered == nullptr && e.at > resumed && e.state == 1 /* RUNNING */) recovered = &e;
+  }
+  ASSERT_NE(missed, nullptr) << "no deadline-missed status after SIGSTOP; monitor: " << monitor.log();
+  const double detected_ms = ms_since(stopped, missed->at);
+  std::printf("[ measured ] SIGSTOP of the sampler -> deadline-missed PlannerStatus after %.1f ms (deadline %lld ms, "
+              "beat every %lld ms)\n",
+              detected_ms, static_cast<long long>(dds::kHeartbeatDeadline.count()),
+              static_cast<long long>(dds::kHeartbeatPeriod.count()));
+  EXPECT_LE(detected_ms, static_cast<double>(dds::kHeartbeatDeadline.count()) + 100.0);
+  EXPECT_EQ(missed->frame_id, sampler_id);
+  EXPECT_NE(sampler_id.find("frozen_sampler"), std::string::npos) << sampler_id;
+  EXPECT_EQ(missed->object_id, "surface_sampler");
+  EXPECT_NE(missed->error.find("surface_sampler '" + sampler_id + "' missed its"), std::string::npos) << missed->error;
+  EXPECT_EQ(missed->error.rfind("timeout:", 0), 0u) << missed->error;
+  ASSERT_NE(recovered, nullptr) << "no recovery status after SIGCONT; monitor: " << monitor.log();
+  std::printf("[ measured ] SIGCONT -> recovery status after %.1f ms\n", ms_since(resumed, recovered->at));
+  EXPECT_EQ(recovered->frame_id, sampler_id);
+  EXPECT_EQ(sampler.interrupt(), 0) << sampler.log();
+  EXPECT_EQ(monitor.interrupt(), 0) << monitor.log();
+}
+
+// ---- Killed evaluator ------------------------------------------------------------------------
+
+TEST(DdsFaults, KilledEvaluatorIsDetectedWithinOneAndAHalfLeases) {
+  constexpr int kDomain = 222;
+  constexpr int kLeaseMs = 1000;  // serve's default --worker-lease-ms
+  const fs::path dir = temp_dir("kill");
+  const std::string d = dds_flags(kDomain);
+  Child pipeline(cli("serve --components surface_sampler,medial_analyzer" + d), dir / "pipeline.log");
+  Child victim(cli("serve --components grasp_evaluator --verbose --instance victim" + d), dir / "victim.log");
+  Child e2(cli("serve --components grasp_evaluator --verbose --instance eb" + d), dir / "e2.log");
+  Child e3(cli("serve --components grasp_evaluator --verbose --instance ec" + d), dir / "e3.log");
+  for (const Child* c : {&pipeline, &victim, &e2, &e3}) {
+    ASSERT_TRUE(c->wait_for("serving", std::chrono::seconds(30))) << c->log();
+  }
+  const fs::path out = dir / "dds_salt_can.json";
+  // The paper's 1 cm resolution: enough candidates (several seconds of work) that the victim still
+  // holds most of its share when it dies, so the request can only complete after its lease lapses.
+  Child request(cli("request salt_can --resolution 0.01 --d-back 0 --seed 5" + d + " --workers 3 --timeout 120 --out '" +
+                    out.string() + "'"),
+                dir / "request.log");
+  ASSERT_TRUE(victim.wait_for(" candidate ", std::chrono::seconds(90), 3)) << victim.log() << request.log();
+  const long long killed_at = wall_ms();
+  victim.kill_now();
+  const int done_by_victim = victim.occurrences(" candidate ");
+  ASSERT_EQ(request.wait(std::chrono::seconds(120)), 0) << request.log();
+
+  // Detection: each survivor logs the moment the victim's lease lapsed and its candidates moved.
+  std::vector<double> detections;
+  const std::regex lapsed("worker \\S*victim\\S* lapsed \\(silent (\\d+) ms, lease (\\d+) ms\\).* at (\\d+) ms since epoch");
+  for (const Child* c : {&e2, &e3}) {
+    const std::string log = c->log();
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(log, m, lapsed)) << "no lapse detected: " << log;
+    EXPECT_EQ(std::stoi(m[2]), kLeaseMs);
+    detections.push_back(static_cast<double>(std::stoll(m[3]) - killed_at));
+  }
+  std::printf("[ measured ] SIGKILL of an evaluator -> lapse detected (candidates reassigned) after %.0f and %.0f ms "
+              "(lease %d ms, limit %d ms)\n",
+              detections[0], detections[1], kLeaseMs, kLeaseMs * 3 / 2);
+  for (double ms : detections) {
+    EXPECT_LE(ms, 1.5 * kLeaseMs);
+    EXPECT_GT(ms, 0.0);
+  }
+  // Its work redone, nothing doubled: every candidate exactly once.
+  const Json j = Json::parse(read_text(out));
+  const Json& grasps = j.at("grasps");
+  const int total = j.at("counts").at("candidates").get<int>();
+  ASSERT_EQ(grasps.size(), static_cast<std::size_t>(total));
+  for (std::size_t i = 0; i < grasps.size(); ++i) EXPECT_EQ(grasps[i].at("id").get<std::size_t>(), i);
+  EXPECT_LT(done_by_victim, total / 2);
+  EXPECT_GE(done_by_victim + e2.occurrences(" candidate ") + e3.occurrences(" candidate "), total);
+  EXPECT_EQ(pipeline.interrupt(), 0);
+  EXPECT_EQ(e2.interrupt(), 0);
+  EXPECT_EQ(e3.interrupt(), 0);
+}
+
+}  // namespace
