@@ -277,8 +277,10 @@ TEST(DdsFaults, FrozenSamplerIsReportedWithinItsStatusDeadline) {
   const auto stopped = Clock::now();
   sampler.signal(SIGSTOP);
   std::this_thread::sleep_for(std::chrono::seconds(2));
-  sampler.signal(SIGCONT);
+  // Stamped before the signal: the sampler's first beat and the monitor's RUNNING status can
+  // arrive within a millisecond of SIGCONT, before a stamp taken after it.
   const auto resumed = Clock::now();
+  sampler.signal(SIGCONT);
   std::this_thread::sleep_for(std::chrono::seconds(1));
 
   std::lock_guard<std::mutex> lock(mutex);
