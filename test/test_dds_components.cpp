@@ -395,8 +395,9 @@ TEST(DdsComponents, FortyPercentDatagramLossOnTheResultPathLosesNothing) {
       << read_text(log) << e1.log() << e2.log();
   expect_each_candidate_once(out);
   expect_same_result(plan_reference("salt_can", dir), out);
-  // Both lossy evaluators took part: the results came through their transports.
-  EXPECT_GT(e1.occurrences(" candidate "), 0) << e1.log();
-  EXPECT_GT(e2.occurrences(" candidate "), 0) << e2.log();
+  // Every result came through a lossy transport: the only evaluators are the two lossy ones. One of
+  // them may see the candidates late (its own ACKNACKs are dropped too) and leave the whole request
+  // to the other, so only the sum is asserted (seen once in the CI check).
+  EXPECT_GT(e1.occurrences(" candidate ") + e2.occurrences(" candidate "), 0) << e1.log() << e2.log();
   for (Child* c : {&pipeline, &e1, &e2}) EXPECT_EQ(c->interrupt(), 0) << c->log();
 }
