@@ -51,10 +51,14 @@ endforeach()
 
 # fastddsgen also regenerates every IDL a file includes, so one command generates all of them:
 # it depends on every IDL (hence on every included one) and no two commands write the same file.
+# -t: its preprocessed copies go to a temporary directory of this build tree; in the shared /tmp,
+# two builds running fastddsgen at once read each other's half-written files (seen: "mismatched
+# input '<EOF>'" on Vector3.idl while another clone built).
+set(_gen_tmp ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen_tmp)
 add_custom_command(
   OUTPUT ${_gen_sources} ${_gen_headers}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${_gen_dir}
-  COMMAND ${FASTDDSGEN_EXECUTABLE} -typeros2 -cs -replace -d ${_gen_dir}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${_gen_dir} ${_gen_tmp}
+  COMMAND ${FASTDDSGEN_EXECUTABLE} -typeros2 -cs -replace -t ${_gen_tmp} -d ${_gen_dir}
           -I ${CMAKE_CURRENT_SOURCE_DIR}/idl ${_idl_files}
   DEPENDS ${_idl_files}
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/idl
