@@ -33,6 +33,31 @@ inline TriangleMesh cylinder_mesh(double r, double h, double z0 = 0.0, int segme
   return m;
 }
 
+/// UV sphere of radius r centred at `center`, `rings` latitude bands and `segments` longitudes.
+inline TriangleMesh sphere_mesh(double r, const Eigen::Vector3d& center, int rings = 24, int segments = 48) {
+  TriangleMesh m;
+  m.vertices.push_back(center + Eigen::Vector3d(0, 0, -r));
+  for (int i = 1; i < rings; ++i) {
+    const double t = M_PI * i / rings - M_PI / 2;
+    for (int j = 0; j < segments; ++j) {
+      const double a = 2.0 * M_PI * j / segments;
+      m.vertices.push_back(center + r * Eigen::Vector3d(std::cos(t) * std::cos(a), std::cos(t) * std::sin(a), std::sin(t)));
+    }
+  }
+  const int north = static_cast<int>(m.vertices.size());
+  m.vertices.push_back(center + Eigen::Vector3d(0, 0, r));
+  auto v = [&](int ring, int j) { return 1 + (ring - 1) * segments + (j % segments); };
+  for (int j = 0; j < segments; ++j) {
+    m.faces.push_back({0, v(1, j + 1), v(1, j)});
+    m.faces.push_back({north, v(rings - 1, j), v(rings - 1, j + 1)});
+    for (int i = 1; i + 1 < rings; ++i) {
+      m.faces.push_back({v(i, j), v(i, j + 1), v(i + 1, j + 1)});
+      m.faces.push_back({v(i, j), v(i + 1, j + 1), v(i + 1, j)});
+    }
+  }
+  return m;
+}
+
 /// Axis-aligned box [lo, hi].
 inline TriangleMesh box_mesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   TriangleMesh m;
