@@ -218,7 +218,7 @@ LinkProximity GraspExecutor::Impl::query(int link, const Eigen::Isometry3d& X_OL
   b.valid = std::isfinite(p.distance);
   b.distance = p.distance;
   b.X_OL = X_OL;
-  if (p.exact) {
+  if (p.exact && p.p_link_O.allFinite() && p.p_object_O.allFinite()) {
     b.has_points = true;
     b.p_link_L = X_OL.inverse() * p.p_link_O;
     b.p_object_O = p.p_object_O;
@@ -579,6 +579,8 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
       if (lower_bound(link, X[li]) > band + 1e-9) continue;
       const LinkProximity p = collision.link_object(link, X[li], band + 2e-9);
       if (!p.exact || p.distance > band + 1e-9) continue;
+      // A touching pair for which FCL gave no points (HandCollision::link_object): no contact.
+      if (!p.p_object_O.allFinite() || !p.p_link_O.allFinite()) continue;
       // Normal: the minimum-distance direction from the link to the object (right for face, edge
       // and vertex contacts alike); at gaps below 10 um, the inward face normal, oriented from the
       // link to the object (open or inconsistently wound meshes).

@@ -264,6 +264,9 @@ LinkProximity HandCollision::link_object(int link, const Eigen::Isometry3d& X_OL
     for (const auto& shape : shapes.shapes) {
       fcl::DistanceResultd result;
       result.min_distance = seed;
+      // NaN marks nearest points FCL does not set (a touching pair: see point_object()).
+      result.nearest_points[0] = result.nearest_points[1] =
+          Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
       const fcl::Transform3d X_OS = X_OL * shape.X_LS;
       // Mesh first: FCL 0.7's shape-mesh order returns the nearest points swapped.
       fcl::distance(object.bvh.get(), identity, shape.geometry.get(), X_OS, request, result);
@@ -272,7 +275,17 @@ LinkProximity HandCollision::link_object(int link, const Eigen::Isometry3d& X_OL
         out.distance = std::min(out.distance, near ? seed : seed / (1.0 + kRelErr));
         continue;
       }
-      double d = std::max(result.min_distance, 0.0);
+      // FCL reports a touching pair as a collision with min_distance and nearest_points unset or
+      // garbage (uninitialised: (6.95e-310, -0.189, 6.95e-310) was seen); genuine results have
+      // nearest points min_distance apart.
+      const bool touching =
+          !result.nearest_points[0].allFinite() || !result.nearest_points[1].allFinite() ||
+          std::abs((result.nearest_points[0] - result.nearest_points[1]).norm() - result.min_distance) > 1e-6;
+      if (touching) {
+        result.nearest_points[0] = result.nearest_points[1] =
+            Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+      }
+      double d = touching ? 0.0 : std::max(result.min_distance, 0.0);
       if (!near) d /= 1.0 + kRelErr;
       if (d <= out.distance) {
         out.distance = d;
@@ -438,6 +451,9 @@ LinkProximity HandCollision::point_object(const Eigen::Vector3d& p_O, double cut
   static const auto point = std::make_shared<fcl::Sphered>(1e-9);
   fcl::DistanceResultd result;
   result.min_distance = cutoff;
+  // NaN marks nearest points FCL does not set (see below).
+  result.nearest_points[0] = result.nearest_points[1] =
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   const fcl::Transform3d identity = fcl::Transform3d::Identity();
   fcl::Transform3d X_OP = fcl::Transform3d::Identity();
   X_OP.translation() = p_O;
@@ -446,6 +462,18 @@ LinkProximity HandCollision::point_object(const Eigen::Vector3d& p_O, double cut
   if (!(result.min_distance < cutoff)) return out;
   out.exact = true;
   out.distance = std::max(result.min_distance, 0.0);
+  const Eigen::Vector3d nearest = result.nearest_points[0];
+  if (!nearest.allFinite() || std::abs((nearest - p_O).norm() - out.distance) > 1e-6) {
+    // The point touches the surface: FCL reports a collision and sets neither nearest_points
+    // nor a meaningful min_distance (before this check: contacts at (6.95e-310, -0.189,
+    // 6.95e-310) on the salad bowl and the detergent); the point is its own nearest point.
+    out.distance = 0.0;
+    out.p_object_O = p_O;
+    out.face = result.b1 >= 0 && static_cast<std::size_t>(result.b1) < object.mesh.faces.size()
+                   ? static_cast<int>(result.b1)
+                   : -1;
+    return out;
+  }
   out.p_object_O = result.nearest_points[0];
   out.face = static_cast<int>(result.b1);
   return out;

@@ -21,7 +21,8 @@ struct LinkProximity {
   /// search, points approximate).
   double distance = 0.0;
   bool exact = false;
-  /// Nearest point on the link and on the object surface.
+  /// Nearest point on the link and on the object surface (link_object(): NaN when the link
+  /// touches the surface and FCL reports a collision without points; distance is then 0).
   Eigen::Vector3d p_link_O = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_object_O = Eigen::Vector3d::Zero();
   /// Object face of p_object_O (-1 when unknown).

@@ -87,5 +87,21 @@ TEST_F(HandCollisionTest, EmptyListFindsNothing) {
   EXPECT_DOUBLE_EQ(none.distance, 0.05);
 }
 
+// A patch corner on or just inside the surface (FCL reports a collision and leaves its nearest
+// points unset): the nearest object point is the query point itself, not uninitialised memory
+// (seen as contacts at (6.95e-310, -0.189, 6.95e-310) on the salad bowl and the detergent).
+TEST_F(HandCollisionTest, PointOnOrInsideTheSurfaceIsItsOwnNearestPoint) {
+  const TriangleMesh mesh = test::box_mesh(Eigen::Vector3d(-0.02, -0.03, 0.0), Eigen::Vector3d(0.02, 0.03, 0.06));
+  GraspObject object(mesh, Eigen::Vector3d(0.0, 0.0, 0.03), 0.05, "box");
+  HandCollision collision(hand_, object);
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.02, 0.001, 0.03), Eigen::Vector3d(0.02 - 1e-10, 0.001, 0.03),
+                                   Eigen::Vector3d(0.0199995, 0.001, 0.03)}) {
+    const LinkProximity q = collision.point_object(p, 0.001);
+    ASSERT_TRUE(q.exact);
+    EXPECT_LE(q.distance, 1e-6);
+    EXPECT_LT((q.p_object_O - p).norm(), 1e-6) << q.p_object_O.transpose() << " d " << q.distance << " face " << q.face;
+  }
+}
+
 }  // namespace
 }  // namespace medial_grasp
