@@ -4,7 +4,8 @@
 // Usage: bench_candidates [--densify N] [--axis x|y|z|auto] [object ...]; --densify N samples the
 // surface for the medial axis at rho / N (the slice thresholds keep rho), default 1; --axis slices
 // along an object axis or along every principal axis (default z, the support plane);
-// --min-angle D: object-angle filter of the medial axis in degrees (default 0: the whole axis).
+// --min-angle D: object-angle filter of the medial axis in degrees (default 0: the whole axis);
+// --ball D: the hand's largest graspable ball diameter [m] for heuristic 7 (default: HandSpec's).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -42,10 +43,13 @@ int main(int argc, char** argv) {
   double densify = 1.0;
   std::string axis_name = "z";
   double min_angle_deg = 0.0;
+  double ball = HandSpec().largest_ball_diameter;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--min-angle" && i + 1 < argc) {
       min_angle_deg = std::atof(argv[++i]);
+    } else if (arg == "--ball" && i + 1 < argc) {
+      ball = std::atof(argv[++i]);
     } else if (arg == "--axis" && i + 1 < argc) {
       axis_name = argv[++i];
     } else if (arg == "--densify" && i + 1 < argc) {
@@ -58,6 +62,7 @@ int main(int argc, char** argv) {
   HandSpec hand;
   hand.name = "armar3_right";
   hand.preshapes = {"parallel", "power", "precision", "spherical"};
+  hand.largest_ball_diameter = ball;
   std::printf("%-14s %6s %7s %6s | %4s %4s %4s %4s %4s %4s | %5s %5s %5s %5s %5s %5s | %6s %6s %5s | "
               "%6s %6s %5s | %6s %6s | %s\n",
               "object", "balls", "slices", "clust", "circ", "swr", "star", "pref", "sym", "uncl",
