@@ -97,7 +97,12 @@ struct CandidateGeneratorOptions {
   /// Heuristic 6: rolls of the axis-aligned top/bottom grasps on circles and symmetry-axis
   /// elements: top_rolls values k * pi / top_rolls (half a turn; flip_rolls adds the other half).
   int top_rolls = 4;
-  /// Heuristic 6: rim grasps of open objects at rim_azimuths points around the rim.
+  /// Heuristic 6: rim grasps of open objects at rim_azimuths points around the rim (the ring
+  /// point nearest each azimuth), each with the finger direction radial and its flip (thumb inside
+  /// or outside): the rolls that put the rim wall in the closing plane, between thumb and fingers
+  /// (§II-D.6). The paper names neither the number of points nor the rolls; its salad bowl's 504
+  /// candidates would need 126 points with these rolls, more than any spacing tied to rho (one
+  /// point per rho on the bowl: 52), so the count stays a fixed documented choice.
   int rim_azimuths = 32;
   /// Heuristic 6: an end is open when a ray cast along the axis through the ring's centre from
   /// outside first hits the object more than opening_depth_factor * rho beyond the end plane.

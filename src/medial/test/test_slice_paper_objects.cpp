@@ -172,11 +172,25 @@ TEST(SlicePaperObjects, CandidateCountsWithinTwiceTableI) {
 // DISABLED (issue 5, open): measured 2026-12-18 bread box 100 (0.16), pitcher 152 (0.14), salad
 // bowl 128 (0.25). Bread box: lying on its base, its support-plane slices hold no preference
 // direction (see BreadBoxSlicesAcrossItsLengthArePreferenceDirections); sliced across its length
-// the planner gives 436 (0.69). Pitcher (d 0.105 m) and salad bowl (0.18-0.34 m): every side grasp
-// on the body is wider than the hand's 0.10 m ball, so heuristic 7 drops them all as the paper's
-// rule says; left are the handle (heuristic 5, 24) and the rim grasps (heuristic 6, 128). Before
-// the ring centres were fitted, 216 / 192 tilted ring candidates whose width was measured along
-// chords through an off-centre CoG survived the filter. Run with --gtest_also_run_disabled_tests.
+// the planner gives 436 (0.69); standing on its end (`medial_grasp plan bread_box.obj --up x` on
+// the exported mesh, the reading §II-D.6 gives for it as for the prismatic box) 560 (0.89), 8.4 %
+// force closure against 11.0 % lying. Pitcher (d 0.105 m) and salad bowl (0.18-0.34 m): every side
+// grasp on the body is wider than the hand's 0.10 m ball, so heuristic 7 drops them all as the
+// paper's rule says; left are the handle (heuristic 5, 24) and the rim grasps (heuristic 6, 128).
+// The 0.10 m is measured, not only estimated: the simulated hand envelops cylinders and spheres up
+// to 0.100 m and none from 0.101 m (sim/test/test_largest_ball.cpp). That limit is set by the
+// palm centre (z = 0.12 in the companion file, chosen so a 0.10 m ball clears the thumb): with it
+// at z = 0.15 the same hand envelops up to 0.155 m, and ball and palm centre moved together give
+// the pitcher 2152 candidates at 53.9 % force closure (measured, not adopted: it moves every
+// object's figures). Salad bowl: its 504 would be 2 d_back x 252, i.e. 126 rim points with our
+// two rolls (0.4 rho apart on its 1.05 m rim) or more rolls than the paper names; no reading of
+// the open rim parameters tied to rho reaches it (one point per rho: 208), so rim_azimuths stays.
+// More rim points would not help its force closure either: 1 of the 128 rim grasps is (the thumb,
+// 0.051 m from the palm centre towards the wrist and 0.135 m out of the palm, presses the inner
+// wall near the bottom while the fingers curl over the rim onto the outer wall).
+// Before the ring centres were fitted, 216 / 192 tilted ring candidates whose width was measured
+// along chords through an off-centre CoG survived the filter. Run with
+// --gtest_also_run_disabled_tests.
 TEST(SlicePaperObjects, DISABLED_CandidateCountsWithinTwiceTableIBreadBoxPitcherBowl) {
   for (const char* name : {"bread_box", "pitcher", "salad_bowl"}) expect_within_twice_table_one(name);
 }
