@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "medial_grasp/interfaces/sanitizer_build.hpp"
 #include "medial_grasp/sim/dynamic_closing.hpp"
 #include "medial_grasp/sim/dynamic_hold.hpp"
 #include "medial_grasp/sim/grasp_executor.hpp"
@@ -45,10 +46,11 @@ class DynamicHoldTest : public ::testing::Test {
 
 /// Test runtime: a shorter horizon than the documented 1 s (DynamicHoldOptions' default, run by
 /// `dynamic_hold_bench`). In 0.1 s a falling object moves 49 mm, so the 1 cm threshold still
-/// separates holding from falling; slow creep is measured by the bench, not here.
+/// separates holding from falling; slow creep is measured by the bench, not here. The sanitizer
+/// build simulates 0.06 s (a free fall of 18 mm), about 15x slower there.
 DynamicHoldOptions test_options() {
   DynamicHoldOptions o;
-  o.duration = 0.1;
+  o.duration = full_or_sanitized(0.1, 0.06);
   return o;
 }
 
@@ -85,7 +87,7 @@ TEST_F(DynamicHoldTest, PowerGraspOnCylinderHoldsInSixDirections) {
   // Mass of the 64-gon prism at 500 kg/m^3.
   const double area = 0.5 * 64 * 0.03 * 0.03 * std::sin(2.0 * M_PI / 64);
   EXPECT_NEAR(r.object_mass, 500.0 * area * 0.15, 1e-9);
-  EXPECT_NEAR(r.sim_time, 0.1 + 6 * 0.1, 1e-9);
+  EXPECT_NEAR(r.sim_time, test_options().settle_time + 6 * test_options().duration, 1e-9);
   EXPECT_FALSE(r.allowance_exceeded);
 }
 

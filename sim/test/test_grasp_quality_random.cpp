@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "medial_grasp/interfaces/sanitizer_build.hpp"
 #include "medial_grasp/sim/grasp_quality.hpp"
 #include "../src/wrench_epa.hpp"
 
@@ -68,8 +69,9 @@ RandomSet random_set(std::mt19937& rng, int index) {
 
 TEST(GraspQualityRandom, FastPathMatchesQhullOnRandomSets) {
   std::mt19937 rng(20261214);
-  // 600 sets here; grasp_quality_bench compares many more (see the README's results).
-  constexpr int kSets = 600;
+  // 600 sets here (150 in the sanitizer build, where qhull and the fast path run about 10x
+  // slower); grasp_quality_bench compares many more (see the README's results).
+  constexpr int kSets = full_or_sanitized(600, 150);
   int force_closure = 0;
   int not_force_closure = 0;
   int epa_failed = 0;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "medial_grasp/interfaces/sanitizer_build.hpp"
 #include "medial_grasp/medial/medial_axis.hpp"
 #include "medial_grasp/perception/mesh_query.hpp"
 #include "medial_grasp/perception/object_loader.hpp"
@@ -198,8 +199,10 @@ TEST(MedialAxisReconstruction, PaperObjects) {
 
 // The real scans of ../shared/objects/ycb (copied unchanged to test/data/ycb).
 TEST(MedialAxisReconstruction, RealScans) {
-  for (const char* file : {"ycb_003_cracker_box.obj", "ycb_005_tomato_soup_can.obj", "ycb_024_bowl.obj",
-                           "ycb_025_mug.obj"}) {
+  // The sanitizer build checks the two thin-walled scans only (the four take ~9 CPU-minutes there).
+  std::vector<const char*> files = {"ycb_024_bowl.obj", "ycb_025_mug.obj"};
+  if (!kAddressSanitized) files.insert(files.begin(), {"ycb_003_cracker_box.obj", "ycb_005_tomato_soup_can.obj"});
+  for (const char* file : files) {
     LoadedObject obj;
     const Status st = load_object(std::string(MEDIAL_GRASP_TEST_DATA_DIR) + "/ycb/" + file, &obj);
     ASSERT_TRUE(st.ok()) << st.to_string();

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "medial_grasp/interfaces/sanitizer_build.hpp"
 #include "medial_grasp/pipeline/result_json.hpp"
 #include "png_check.hpp"
 #include "reference_epsilon.hpp"
@@ -39,10 +40,12 @@ Json load_json(const fs::path& p) {
 }
 
 TEST_F(CliPlan, EveryPaperObjectWritesAValidResult) {
+  // The sanitizer build plans at 2 cm (eight plans at the paper's 1 cm take ~10 CPU-minutes there).
+  const std::string resolution = mg::kAddressSanitized ? " --resolution 0.02" : "";
   for (const char* object : {"bread_box", "prismatic_box", "salt_can", "detergent", "spray", "cup", "pitcher",
                              "salad_bowl"}) {
     const std::string out = std::string(object) + ".json";
-    const auto r = run_cli(std::string("plan ") + object + " --quiet --out " + out, dir_);
+    const auto r = run_cli(std::string("plan ") + object + " --quiet --out " + out + resolution, dir_);
     ASSERT_EQ(r.code, 0) << object << "\n" << r.err;
     mg::PlanResult result;
     const mg::Status s = mg::read_result_file((dir_ / out).string(), &result);
@@ -55,7 +58,8 @@ TEST_F(CliPlan, EveryPaperObjectWritesAValidResult) {
     EXPECT_EQ(static_cast<std::size_t>(result.counts.evaluated), result.grasps.size());
     EXPECT_GE(result.counts.generated, result.counts.candidates);
     EXPECT_NEAR(result.params.at("friction"), 0.5, 0.0);
-    EXPECT_NEAR(result.params.at("resolution"), std::string(object) == "salad_bowl" ? 0.02 : 0.01, 1e-12);
+    EXPECT_NEAR(result.params.at("resolution"),
+                mg::kAddressSanitized || std::string(object) == "salad_bowl" ? 0.02 : 0.01, 1e-12);
     EXPECT_NEAR(result.params.at("d_cut"), 5.0 * result.params.at("resolution"), 1e-12);
     EXPECT_NE(r.out.find("force closure"), std::string::npos);
   }
@@ -71,11 +75,13 @@ TEST_F(CliPlan, SameSeedSameResultWhateverTheThreadCount) {
 
 TEST_F(CliPlan, EpsilonIsRecomputableFromTheFile) {
   // The baseline's 7904 candidates at 1 cm take minutes: its rays 4 cm apart give ~500, all evaluated.
+  // The sanitizer build samples at 2 cm and spaces the baseline's rays 6 cm apart.
   for (const char* planner : {"medial", "surface-normal"}) {
     const std::string out = std::string("eps_") + planner + ".json";
     const bool baseline = std::string(planner) == "surface-normal";
-    const auto r = run_cli(std::string("plan salt_can --quiet --planner ") + planner + " --out " + out +
-                               (baseline ? " --baseline-spacing 0.04" : ""), dir_);
+    const std::string sizes = mg::kAddressSanitized ? (baseline ? " --baseline-spacing 0.06" : " --resolution 0.02")
+                                                    : (baseline ? " --baseline-spacing 0.04" : "");
+    const auto r = run_cli(std::string("plan salt_can --quiet --planner ") + planner + " --out " + out + sizes, dir_);
     ASSERT_EQ(r.code, 0) << r.err;
     const Json doc = load_json(dir_ / out);
     const auto vec = [](const Json& v) { return Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>()); };

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "../src/voxel_mesh.hpp"
+#include "medial_grasp/interfaces/sanitizer_build.hpp"
 #include "medial_grasp/perception/object_loader.hpp"
 #include "medial_grasp/perception/occupancy_map.hpp"
 #include "medial_grasp/perception/paper_objects.hpp"
@@ -26,7 +27,7 @@ std::string comparable(mg::PlanResult r) {
 TEST(Pipeline, ResultsDoNotDependOnTheThreadCount) {
   mg::PlanOptions o;
   o.object = "prismatic_box";
-  o.resolution = 0.02;  // coarse: the test is about threads, not the count
+  o.resolution = mg::full_or_sanitized(0.02, 0.03);  // coarse: the test is about threads, not the count
   o.jobs = 1;
   mg::PlanResult one, three;
   ASSERT_TRUE(mg::plan(o, &one).ok());
@@ -40,7 +41,7 @@ TEST(Pipeline, ResultsDoNotDependOnTheThreadCount) {
 TEST(Pipeline, ProgressReportsEveryStageInOrder) {
   mg::PlanOptions o;
   o.object = "salt_can";
-  o.resolution = 0.02;
+  o.resolution = mg::full_or_sanitized(0.02, 0.03);
   std::vector<std::string> stages;
   std::size_t last_done = 0, total = 0;
   mg::PlanResult r;
@@ -137,6 +138,7 @@ TEST(Pipeline, PlansOnAnOctoMap) {
   ASSERT_TRUE(map.save(path).ok());
   mg::PlanOptions o;
   o.object = path;
+  if (mg::kAddressSanitized) o.resolution = 0.02;  // the paper's 1 cm takes minutes there
   mg::PlanResult r;
   const mg::Status s = mg::plan(o, &r);
   ASSERT_TRUE(s.ok()) << s.message();
