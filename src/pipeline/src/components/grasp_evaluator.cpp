@@ -117,6 +117,7 @@ class GraspEvaluator final : public Component {
           [this](const msg::GraspCandidates& m) { on_candidates(m); });
       worker_ = std::thread([this] { work(); });
       heartbeat_ = std::thread([this] { beat(); });
+      lease_watch_ = std::thread([this] { watch_leases(); });
     } catch (const std::exception& e) {
       stop();
       return Status(StatusCode::kInternal, std::string(name()) + ": " + e.what());
@@ -131,8 +132,10 @@ class GraspEvaluator final : public Component {
     }
     cv_.notify_all();
     cv_beat_.notify_all();
+    cv_lease_.notify_all();
     if (worker_.joinable()) worker_.join();
     if (heartbeat_.joinable()) heartbeat_.join();
+    if (lease_watch_.joinable()) lease_watch_.join();
     candidates_in_.reset();
     heartbeat_in_.reset();
     results_in_.reset();
@@ -464,7 +467,7 @@ class GraspEvaluator final : public Component {
     if (!published.ok()) log_warning(name(), "cannot report the failure: " + published.to_string());
   }
 
-  // ---- Heartbeat thread ---------------------------------------------------------------------
+  // ---- Lease thread -------------------------------------------------------------------------
 
   // Logs each peer whose lease lapsed while it held unfinished candidates of a job here (the
   // moment its candidates move to the live workers: mine_locked() no longer counts it) and wakes
@@ -496,6 +499,25 @@ class GraspEvaluator final : public Component {
     return next;
   }
 
+  // Reports each lapse when it happens (report_lapses_locked()), on a thread of its own that never
+  // writes to DDS. A write can block for about a second after a reader died: a heartbeat write 41 ms
+  // after an evaluator's SIGKILL took 968 ms (probably Fast DDS's shared-memory port health check,
+  // 1 s by default). The heartbeat thread used to report lapses between its writes, so writes
+  // blocked like this delayed the report of a killed peer (issue 9: 2.0 and 4.0 s after the kill;
+  // with 1 s blocks injected into the survivors' beat writes, 5 of 6 reports came 1.94-1.98 s after
+  // it, and 0.78-0.93 s with this thread).
+  void watch_leases() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (running_) {
+      // Until the next known lease lapses, and at most a heartbeat (new peers, new jobs: a lease
+      // ends at least worker_lease_ms >= 2 heartbeat_ms after its first beat).
+      const auto next_check = Clock::now() + std::chrono::milliseconds(options_.heartbeat_ms);
+      cv_lease_.wait_until(lock, std::min(report_lapses_locked(), next_check), [&] { return !running_; });
+    }
+  }
+
+  // ---- Heartbeat thread ---------------------------------------------------------------------
+
   void beat() {
     std::unique_lock<std::mutex> lock(mutex_);
     while (running_) {
@@ -524,12 +546,8 @@ class GraspEvaluator final : public Component {
         if (!published.ok()) log_warning(name(), published.to_string());
       }
       lock.lock();
-      // Sleep until the next beat or the next lease of a peer to lapse, whichever comes first.
       const auto next_beat = Clock::now() + std::chrono::milliseconds(options_.heartbeat_ms);
-      for (auto wake = std::min(next_beat, report_lapses_locked()); running_ && Clock::now() < next_beat;
-           wake = std::min(next_beat, report_lapses_locked())) {
-        cv_beat_.wait_until(lock, wake, [&] { return !running_; });
-      }
+      cv_beat_.wait_until(lock, next_beat, [&] { return !running_; });
     }
     // Leaving cleanly: the others need not wait for the lease.
     PlannerStatusInfo bye;
@@ -563,6 +581,7 @@ class GraspEvaluator final : public Component {
   std::mutex mutex_;
   std::condition_variable cv_;
   std::condition_variable cv_beat_;
+  std::condition_variable cv_lease_;
   bool running_ = false;
   Clock::time_point started_at_;
   RequestCache cache_;
@@ -577,6 +596,7 @@ class GraspEvaluator final : public Component {
   std::uint64_t beat_seq_ = 0;
   std::thread worker_;
   std::thread heartbeat_;
+  std::thread lease_watch_;
 };
 
 }  // namespace
