@@ -312,11 +312,11 @@ TEST(DdsFaults, FrozenSamplerIsReportedWithinItsStatusDeadline) {
 
 // ---- Killed evaluator ------------------------------------------------------------------------
 
-// DISABLED_: the detection bound does not hold reliably yet. Passed 5 of 5 runs for its author and
-// twice in the CI check, then measured 4002 and 2007 ms (lease 1000 ms) on 2026-12-18 in the third
-// run; the cause (when the survivors start counting the victim's silence) is not found. Run it with
-// --gtest_also_run_disabled_tests.
-TEST(DdsFaults, DISABLED_KilledEvaluatorIsDetectedWithinOneAndAHalfLeases) {
+// The survivors report the lapse on a thread that never writes to DDS. It used to be the heartbeat
+// thread, between its writes, and a write can block for about a second after a reader died: the
+// likely cause of the 4002 and 2007 ms once measured (issue 9). On failure the survivors' logs are
+// printed (they also stay in the temporary directory).
+TEST(DdsFaults, KilledEvaluatorIsDetectedWithinOneAndAHalfLeases) {
   constexpr int kDomain = 222;
   constexpr int kLeaseMs = 1000;  // serve's default --worker-lease-ms
   const fs::path dir = temp_dir("kill");
@@ -354,7 +354,8 @@ TEST(DdsFaults, DISABLED_KilledEvaluatorIsDetectedWithinOneAndAHalfLeases) {
               "(lease %d ms, limit %d ms)\n",
               detections[0], detections[1], kLeaseMs, kLeaseMs * 3 / 2);
   for (double ms : detections) {
-    EXPECT_LE(ms, 1.5 * kLeaseMs);
+    EXPECT_LE(ms, 1.5 * kLeaseMs) << "killed at " << killed_at << " ms since epoch; logs in " << dir.string()
+                                  << "\n--- e2:\n" << e2.log() << "\n--- e3:\n" << e3.log();
     EXPECT_GT(ms, 0.0);
   }
   // Its work redone, nothing doubled: every candidate exactly once.
