@@ -338,7 +338,9 @@ TEST(DdsFaults, KilledEvaluatorIsDetectedWithinOneAndAHalfLeases) {
   const long long killed_at = wall_ms();
   victim.kill_now();
   const int done_by_victim = victim.occurrences(" candidate ");
-  ASSERT_EQ(request.wait(std::chrono::seconds(120)), 0) << request.log();
+  ASSERT_EQ(request.wait(std::chrono::seconds(120)), 0)
+      << request.log() << "logs in " << dir.string() << "\n--- victim:\n" << victim.log() << "\n--- e2:\n" << e2.log()
+      << "\n--- e3:\n" << e3.log();
 
   // Detection: each survivor logs the moment the victim's lease lapsed and its candidates moved.
   std::vector<double> detections;
