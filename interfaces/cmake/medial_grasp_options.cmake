@@ -30,12 +30,17 @@ function(medial_grasp_configure_target target)
                                                -fno-sanitize-recover=undefined)
       target_link_options(${target} PUBLIC -fsanitize=${MEDIAL_GRASP_SANITIZE})
       if(MEDIAL_GRASP_SANITIZE_IGNORELIST AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-        # The list's digest on the command line: make and ccache (4.7 does not hash the contents of
-        # -fsanitize-ignorelist files) then rebuild when the list changes; CMake re-runs with it.
+        # A copy named by the list's digest: a changed list changes the command line, so make and
+        # ccache rebuild (ccache 4.7 hashes neither the contents of -fsanitize-ignorelist files nor,
+        # in its preprocessor mode, -D flags: both measured to give stale hits). CMake re-runs when
+        # the list changes.
         file(MD5 "${MEDIAL_GRASP_SANITIZE_IGNORELIST}" _ignorelist_md5)
+        set(_ignorelist_copy "${CMAKE_BINARY_DIR}/sanitizer_ignorelist_${_ignorelist_md5}.txt")
+        if(NOT EXISTS "${_ignorelist_copy}")
+          configure_file("${MEDIAL_GRASP_SANITIZE_IGNORELIST}" "${_ignorelist_copy}" COPYONLY)
+        endif()
         set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${MEDIAL_GRASP_SANITIZE_IGNORELIST}")
-        target_compile_options(${target} PRIVATE -fsanitize-ignorelist=${MEDIAL_GRASP_SANITIZE_IGNORELIST})
-        target_compile_definitions(${target} PRIVATE MEDIAL_GRASP_SANITIZE_IGNORELIST_MD5=${_ignorelist_md5})
+        target_compile_options(${target} PRIVATE -fsanitize-ignorelist=${_ignorelist_copy})
       endif()
     endif()
     # Coverage feedback for libFuzzer from the project's own code (the runtime comes with the
