@@ -39,8 +39,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <new>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -48,6 +50,10 @@
 #include <utility>
 
 #include <Eigen/Geometry>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_3.h>
@@ -145,6 +151,51 @@ void for_each_index(std::size_t n, bool parallel, const F& f) {
   for (std::size_t i = 0; i < n; ++i) f(i);
 }
 
+// Allocator of the per-cell and per-ball arrays (millions of entries at 10^6 samples). Buffers of
+// at least kHugePageBytes are 2 MiB aligned and advised for transparent huge pages (Linux,
+// madvise mode). glibc serves such buffers by a fresh mmap, so every 4 KiB page costs a
+// first-touch fault (paravirtualised, expensive on the shared machine; perf: pvm_irq_enable under
+// exc_page_fault). Measured with bench_medial_axis at 10^6 samples: salt can poles stage 3.2 ->
+// 2.3 CPU-s, filters 0.60 -> 0.44 CPU-s; sphere poles 1.02 -> 0.88 CPU-s; results bit-identical.
+// Smaller buffers use std::allocator.
+template <class T>
+struct BigBufferAllocator {
+  using value_type = T;
+  static constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+  BigBufferAllocator() = default;
+  template <class U>
+  BigBufferAllocator(const BigBufferAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (n > std::numeric_limits<std::size_t>::max() / sizeof(T)) throw std::bad_alloc();
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < kHugePageBytes) return std::allocator<T>().allocate(n);
+    const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+    void* p = std::aligned_alloc(kHugePageBytes, rounded);
+    if (p == nullptr) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    (void)madvise(p, rounded, MADV_HUGEPAGE);  // advice only: without THP the pages stay 4 KiB
+#endif
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (n * sizeof(T) < kHugePageBytes) {
+      std::allocator<T>().deallocate(p, n);
+    } else {
+      std::free(p);
+    }
+  }
+  template <class U>
+  bool operator==(const BigBufferAllocator<U>&) const noexcept {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const BigBufferAllocator<U>&) const noexcept {
+    return false;
+  }
+};
+template <class T>
+using BigVector = std::vector<T, BigBufferAllocator<T>>;
+
 void validate_options(const MedialAxisOptions& o) {
   auto bad = [](const std::string& what, double v) {
     std::ostringstream s;
@@ -167,7 +218,7 @@ void validate_options(const MedialAxisOptions& o) {
   if (!(o.joggle >= 0.0 && o.joggle <= 1e-3)) bad("joggle must be in [0, 1e-3]", o.joggle);
 }
 
-Status check_samples(const SurfaceSamples& s, std::vector<Eigen::Vector3d>* unit_normals) {
+Status check_samples(const SurfaceSamples& s, BigVector<Eigen::Vector3d>* unit_normals) {
   if (s.normals.size() != s.points.size()) {
     std::ostringstream m;
     m << "compute_medial_axis: " << s.points.size() << " points but " << s.normals.size() << " normals";
@@ -203,13 +254,12 @@ Status check_samples(const SurfaceSamples& s, std::vector<Eigen::Vector3d>* unit
 // for small sets; for large merged sets a two-sweep farthest-pair approximation on the sphere of
 // directions (within a few degrees of the exact value, always a lower bound).
 // With `normals` non-null the unit vectors are the samples' normals instead of the spokes.
-double object_angle(const Eigen::Vector3d& c, const std::vector<Eigen::Vector3d>& pts,
-                    const std::vector<Eigen::Vector3d>* normals, const std::uint32_t* idx,
-                    std::size_t count) {
+double object_angle(const Eigen::Vector3d& c, const Eigen::Vector3d* pts, const Eigen::Vector3d* normals,
+                    const std::uint32_t* idx, std::size_t count) {
   constexpr std::size_t kExactLimit = 48;
   if (count < 2) return 0.0;
   auto unit = [&](std::size_t k) {
-    if (normals != nullptr) return (*normals)[idx[k]];
+    if (normals != nullptr) return normals[idx[k]];
     Eigen::Vector3d u = pts[idx[k]] - c;
     const double l = u.norm();
     return l > 0.0 ? Eigen::Vector3d(u / l) : Eigen::Vector3d::Zero();
@@ -262,23 +312,23 @@ int affine_dimension(const std::vector<Eigen::Vector3d>& pts) {
 struct CellTable {
   std::size_t vertices = 0;
   int dimension = -1;
-  std::vector<Eigen::Vector3d> circumcenter;
-  std::vector<double> radius2;
-  std::vector<std::array<std::uint32_t, 4>> vertex;
+  BigVector<Eigen::Vector3d> circumcenter;
+  BigVector<double> radius2;
+  BigVector<std::array<std::uint32_t, 4>> vertex;
 };
 
 // Inserts `input` into `dt` (CGAL spatially sorts the range: Hilbert order with BRIO) and fills the
 // cell table; `t_cells` receives the time between insertion and cell extraction. Also flags the
 // samples that have an inner pole (a finite incident cell with (c - p).n < 0) in `has_pole`.
 template <class Dt>
-void triangulate(Dt& dt, std::vector<std::pair<Point, std::uint32_t>>* input,
-                 const std::vector<Eigen::Vector3d>& pts, const std::vector<Eigen::Vector3d>& normals,
-                 bool parallel, MedialAxisStats* stats, CellTable* out, std::vector<std::uint8_t>* has_pole,
+void triangulate(Dt& dt, BigVector<std::pair<Point, std::uint32_t>>* input,
+                 const std::vector<Eigen::Vector3d>& pts, const BigVector<Eigen::Vector3d>& normals,
+                 bool parallel, MedialAxisStats* stats, CellTable* out, BigVector<std::uint8_t>* has_pole,
                  std::chrono::steady_clock::time_point* t_cells, double* cpu_cells) {
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = process_cpu_seconds();
   dt.insert(input->begin(), input->end());
-  std::vector<std::pair<Point, std::uint32_t>>().swap(*input);
+  BigVector<std::pair<Point, std::uint32_t>>().swap(*input);
   stats->delaunay_seconds = seconds_since(t0);
   stats->delaunay_cpu_seconds = process_cpu_seconds() - c0;
   *t_cells = std::chrono::steady_clock::now();
@@ -286,14 +336,14 @@ void triangulate(Dt& dt, std::vector<std::pair<Point, std::uint32_t>>* input,
   out->vertices = dt.number_of_vertices();
   out->dimension = dt.dimension();
   if (out->dimension < 3) return;
-  std::vector<typename Dt::Cell_handle> cells;
+  BigVector<typename Dt::Cell_handle> cells;
   cells.reserve(dt.number_of_finite_cells());
   for (typename Dt::Cell_handle c : dt.finite_cell_handles()) cells.push_back(c);
   out->circumcenter.resize(cells.size());
   out->radius2.resize(cells.size());
   out->vertex.resize(cells.size());
   // Relaxed atomic flags: several cells set the same sample's flag concurrently.
-  std::vector<std::atomic<std::uint8_t>> pole_flag(pts.size());
+  BigVector<std::atomic<std::uint8_t>> pole_flag(pts.size());
   for_each_index(cells.size(), parallel, [&](std::size_t i) {
     const typename Dt::Cell_handle c = cells[i];
     std::array<std::uint32_t, 4>& v = out->vertex[i];
@@ -340,7 +390,7 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
   stats.input_samples = samples.size();
   result.axis.resolution = samples.resolution;
 
-  std::vector<Eigen::Vector3d> normals;
+  BigVector<Eigen::Vector3d> normals;
   result.status = check_samples(samples, &normals);
   if (!result.status.ok()) return result;
   const std::size_t n = samples.size();
@@ -358,7 +408,7 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
   const std::vector<Eigen::Vector3d>& pts = samples.points;
 
   // --- Delaunay triangulation of the (joggled) samples; CGAL spatially sorts the range.
-  std::vector<std::pair<Point, std::uint32_t>> input;
+  BigVector<std::pair<Point, std::uint32_t>> input;
   input.reserve(n);
   Eigen::Vector3d lo = pts[0], hi = pts[0];
   const double joggle = options.joggle * rho;
@@ -368,7 +418,7 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
     hi = hi.cwiseMax(pts[i]);
   }
   CellTable cells;
-  std::vector<std::uint8_t> has_pole;
+  BigVector<std::uint8_t> has_pole;
   auto t_poles = std::chrono::steady_clock::now();
   double cpu_poles = process_cpu_seconds();
   try {
@@ -409,23 +459,23 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
     result.status = Status(StatusCode::kDegenerate, m.str());
     return result;
   }
-  std::vector<Eigen::Vector3d>& circumcenter = cells.circumcenter;
-  std::vector<double>& radius2 = cells.radius2;
-  std::vector<std::array<std::uint32_t, 4>>& cell_vertices = cells.vertex;
+  BigVector<Eigen::Vector3d>& circumcenter = cells.circumcenter;
+  BigVector<double>& radius2 = cells.radius2;
+  BigVector<std::array<std::uint32_t, 4>>& cell_vertices = cells.vertex;
   stats.finite_cells = circumcenter.size();
 
   // Distinct pole cells in sample order (deterministic), or every finite cell.
-  std::vector<std::uint32_t> pole_cells;
+  BigVector<std::uint32_t> pole_cells;
   for (std::size_t s = 0; s < n; ++s) stats.poles += has_pole[s];
-  std::vector<std::uint8_t>().swap(has_pole);
+  BigVector<std::uint8_t>().swap(has_pole);
   if (options.point_set == MedialPointSet::kVoronoiVertices) {
     pole_cells.reserve(circumcenter.size());
     for (std::size_t i = 0; i < circumcenter.size(); ++i)
       if (radius2[i] >= 0.0) pole_cells.push_back(static_cast<std::uint32_t>(i));
   } else {
     // Inner pole of each sample: the farthest circumcentre with (c - p).n < 0.
-    std::vector<double> best_r2(n, -1.0);
-    std::vector<std::uint32_t> best_cell(n, kNone);
+    BigVector<double> best_r2(n, -1.0);
+    BigVector<std::uint32_t> best_cell(n, kNone);
     for (std::size_t i = 0; i < circumcenter.size(); ++i) {
       if (radius2[i] < 0.0) continue;
       for (int k = 0; k < 4; ++k) {
@@ -436,7 +486,7 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
         }
       }
     }
-    std::vector<char> seen(circumcenter.size(), 0);
+    BigVector<char> seen(circumcenter.size(), 0);
     for (std::size_t s = 0; s < n; ++s) {
       if (best_cell[s] == kNone) continue;
       if (!seen[best_cell[s]]) {
@@ -459,10 +509,10 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
   // now, most of it the circumcentres and the pole loop. Centres too far out for 64-bit cell
   // indices stay unmerged (Voronoi vertices of flat hull cells; they fail the inside test anyway).
   const double merge_h = options.merge_distance * rho;
-  std::vector<std::uint32_t> group_of(pole_cells.size());
-  std::vector<std::uint32_t> reps;  // index into pole_cells
+  BigVector<std::uint32_t> group_of(pole_cells.size());
+  BigVector<std::uint32_t> reps;  // index into pole_cells
   reps.reserve(pole_cells.size());
-  std::vector<Eigen::Vector3d> rep_center;  // centre of each group's representative
+  BigVector<Eigen::Vector3d> rep_center;  // centre of each group's representative
   if (merge_h > 0.0) {
     constexpr double kMergeCellFactor = 8.0;
     constexpr double kMaxCell = 1e15;  // |cell index| bound, well inside int64
@@ -475,8 +525,8 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
     std::size_t capacity = 16;
     while (capacity < 2 * pole_cells.size()) capacity *= 2;
     const std::size_t mask = capacity - 1;
-    std::vector<std::uint32_t> table(capacity, kNone);  // slot -> first group of a cell
-    std::vector<std::uint32_t> next_in_cell;              // group -> next group of the same cell
+    BigVector<std::uint32_t> table(capacity, kNone);  // slot -> first group of a cell
+    BigVector<std::uint32_t> next_in_cell;              // group -> next group of the same cell
     next_in_cell.reserve(pole_cells.size());
     rep_center.reserve(pole_cells.size());
     const GridKeyHash hasher;
@@ -540,18 +590,18 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
   const std::size_t m = reps.size();
   stats.after_merge = m;
   // Touching samples of each group (CSR layout): the vertices of all its cells.
-  std::vector<std::uint32_t> offset(m + 1, 0);
+  BigVector<std::uint32_t> offset(m + 1, 0);
   for (std::size_t i = 0; i < pole_cells.size(); ++i) offset[group_of[i] + 1] += 4;
   for (std::size_t g = 0; g < m; ++g) offset[g + 1] += offset[g];
-  std::vector<std::uint32_t> touching(offset[m]);
+  BigVector<std::uint32_t> touching(offset[m]);
   {
-    std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
+    BigVector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
     for (std::size_t i = 0; i < pole_cells.size(); ++i)
       for (int k = 0; k < 4; ++k) touching[fill[group_of[i]]++] = cell_vertices[pole_cells[i]][k];
   }
   // Ball of each group: centre of the representative, largest Delaunay radius of its cells.
-  std::vector<Eigen::Vector3d> center(m);
-  std::vector<double> radius(m, 0.0);
+  BigVector<Eigen::Vector3d> center(m);
+  BigVector<double> radius(m, 0.0);
   if (rep_center.size() == m) {
     center = std::move(rep_center);
   } else {
@@ -559,9 +609,9 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
   }
   for (std::size_t i = 0; i < pole_cells.size(); ++i)
     radius[group_of[i]] = std::max(radius[group_of[i]], std::sqrt(radius2[pole_cells[i]]));
-  std::vector<Eigen::Vector3d>().swap(circumcenter);
-  std::vector<double>().swap(radius2);
-  std::vector<std::array<std::uint32_t, 4>>().swap(cell_vertices);
+  BigVector<Eigen::Vector3d>().swap(circumcenter);
+  BigVector<double>().swap(radius2);
+  BigVector<std::array<std::uint32_t, 4>>().swap(cell_vertices);
   stats.poles_seconds = seconds_since(t_poles);
   stats.poles_cpu_seconds = process_cpu_seconds() - cpu_poles;
 
@@ -572,25 +622,25 @@ MedialAxisResult compute_medial_axis(const SurfaceSamples& samples, const MeshQu
   const auto t_filter = std::chrono::steady_clock::now();
   const double cpu_filter = process_cpu_seconds();
   const bool want_union = options.keep_union_of_balls;
-  std::vector<double> angle(m, 0.0);
-  std::vector<char> keep(m, 0);
-  std::vector<char> valid(m, 0);
-  std::vector<char> angle_ok(m, 0);
-  std::vector<char> medial_ok(m, 0);
+  BigVector<double> angle(m, 0.0);
+  BigVector<char> keep(m, 0);
+  BigVector<char> valid(m, 0);
+  BigVector<char> angle_ok(m, 0);
+  BigVector<char> medial_ok(m, 0);
   const bool medial_condition =
       options.point_set == MedialPointSet::kVoronoiVertices && options.min_medial_angle > 0.0;
   const double cos_spoke = std::cos(options.max_spoke_normal_angle);
   const bool use_mesh = mesh != nullptr && options.snap_to_mesh;
-  const std::vector<Eigen::Vector3d>* angle_normals =
-      options.object_angle_mode == ObjectAngleMode::kNormals ? &normals : nullptr;
+  const Eigen::Vector3d* angle_normals =
+      options.object_angle_mode == ObjectAngleMode::kNormals ? normals.data() : nullptr;
   for_each_index(m, options.parallel, [&](std::size_t g) {
     const std::uint32_t* idx = touching.data() + offset[g];
     const std::size_t count = offset[g + 1] - offset[g];
-    angle[g] = object_angle(center[g], pts, angle_normals, idx, count);
+    angle[g] = object_angle(center[g], pts.data(), angle_normals, idx, count);
     if (medial_condition) {
-      const double normal_angle = angle_normals == &normals
+      const double normal_angle = angle_normals != nullptr
                                       ? angle[g]
-                                      : object_angle(center[g], pts, &normals, idx, count);
+                                      : object_angle(center[g], pts.data(), normals.data(), idx, count);
       if (normal_angle + 1e-12 < options.min_medial_angle) return;
     }
     medial_ok[g] = 1;
