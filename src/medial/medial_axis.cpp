@@ -58,9 +58,12 @@
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_data_structure_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
@@ -317,7 +320,38 @@ struct CellTable {
   BigVector<std::array<std::uint32_t, 4>> vertex;
 };
 
-// Inserts `input` into `dt` (CGAL spatially sorts the range: Hilbert order with BRIO) and fills the
+// Sequential triangulation: the loop of CGAL's Delaunay_triangulation_3::insert(first, last) for
+// (point, info) pairs (the same spatial_sort call, so the same Hilbert/BRIO order, hints and
+// triangulation), but sorting the pairs in place instead of copying them into three vectors grown
+// by push_back, and with `parallel` with CGAL's Parallel_tag sort, which splits the top level on
+// TBB and yields the same order (its median splits are the sequential ones).
+void insert_samples(DelaunaySeq& dt, BigVector<std::pair<Point, std::uint32_t>>* input, bool parallel) {
+  using Pair = std::pair<Point, std::uint32_t>;
+  using Traits = CGAL::Spatial_sort_traits_adapter_3<K, CGAL::First_of_pair_property_map<Pair>>;
+#ifdef CGAL_LINKED_WITH_TBB
+  if (parallel) {
+    CGAL::spatial_sort<CGAL::Parallel_tag>(input->begin(), input->end(), Traits());
+  } else
+#endif
+  {
+    (void)parallel;
+    CGAL::spatial_sort<CGAL::Sequential_tag>(input->begin(), input->end(), Traits());
+  }
+  DelaunaySeq::Vertex_handle hint;
+  for (const Pair& p : *input) {
+    hint = dt.insert(p.first, hint);
+    if (hint != DelaunaySeq::Vertex_handle()) hint->info() = p.second;
+  }
+}
+
+#ifdef CGAL_LINKED_WITH_TBB
+// Parallel triangulation: CGAL's range insertion (lock grid).
+void insert_samples(DelaunayPar& dt, BigVector<std::pair<Point, std::uint32_t>>* input, bool /*parallel*/) {
+  dt.insert(input->begin(), input->end());
+}
+#endif
+
+// Inserts `input` into `dt` (spatially sorted: Hilbert order with BRIO) and fills the
 // cell table; `t_cells` receives the time between insertion and cell extraction. Also flags the
 // samples that have an inner pole (a finite incident cell with (c - p).n < 0) in `has_pole`.
 template <class Dt>
@@ -327,7 +361,7 @@ void triangulate(Dt& dt, BigVector<std::pair<Point, std::uint32_t>>* input,
                  std::chrono::steady_clock::time_point* t_cells, double* cpu_cells) {
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = process_cpu_seconds();
-  dt.insert(input->begin(), input->end());
+  insert_samples(dt, input, parallel);
   BigVector<std::pair<Point, std::uint32_t>>().swap(*input);
   stats->delaunay_seconds = seconds_since(t0);
   stats->delaunay_cpu_seconds = process_cpu_seconds() - c0;
