@@ -70,6 +70,7 @@
 #include <tbb/parallel_for.h>
 #endif
 
+#include "coplanar_circle_filter.hpp"
 #include "medial_axis_spatial.hpp"
 
 namespace medial_grasp {
@@ -77,6 +78,42 @@ namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
+
+// The triangulation's traits: Epick with a floating-point filter in front of the coplanar
+// in-circle predicate (coplanar_circle_filter.hpp); undecided cases go to Epick's predicate, so
+// the predicate's answers, hence the triangulation, are unchanged (bench outputs bit-identical).
+// Measured with callgrind on compute_medial_axis, 10^5 box samples: 3.46e9 -> 2.73e9 instructions.
+struct DelaunayTraits : K {
+  /// Same signature and answers as K::Coplanar_side_of_bounded_circle_3.
+  struct Coplanar_side_of_bounded_circle_3 {
+    using result_type = CGAL::Bounded_side;
+    CGAL::Bounded_side operator()(const Point& p, const Point& q, const Point& r, const Point& t) const {
+      const double pc[3] = {p.x(), p.y(), p.z()}, qc[3] = {q.x(), q.y(), q.z()};
+      const double rc[3] = {r.x(), r.y(), r.z()}, tc[3] = {t.x(), t.y(), t.z()};
+      const int side = medial_internal::coplanar_circle_side_filtered(pc, qc, rc, tc);
+      if (side > 0) return CGAL::ON_BOUNDED_SIDE;
+      if (side < 0) return CGAL::ON_UNBOUNDED_SIDE;
+      return K().coplanar_side_of_bounded_circle_3_object()(p, q, r, t);
+    }
+  };
+  Coplanar_side_of_bounded_circle_3 coplanar_side_of_bounded_circle_3_object() const { return {}; }
+};
+
+}  // namespace
+}  // namespace medial_grasp
+
+// Epick's structural filtering (an inexact walk before the exact point location) for the derived
+// traits too: without it the located cells, hence the order of the triangulation's cells and the
+// merge representatives, differ from Epick's (measured: the output changed).
+namespace CGAL {
+template <>
+struct Triangulation_structural_filtering_traits<medial_grasp::DelaunayTraits> {
+  using Use_structural_filtering_tag = Tag_true;
+};
+}  // namespace CGAL
+
+namespace medial_grasp {
+namespace {
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>;
 using Cb = CGAL::Triangulation_cell_base_with_info_3<std::uint32_t, K,
                                                      CGAL::Delaunay_triangulation_cell_base_3<K>>;
@@ -84,10 +121,12 @@ using Cb = CGAL::Triangulation_cell_base_with_info_3<std::uint32_t, K,
 // (MedialAxisOptions::parallel_delaunay): its compact container with thread-local free lists cost
 // about 10 % of the insertion time even when used from one thread.
 using DelaunaySeq =
-    CGAL::Delaunay_triangulation_3<K, CGAL::Triangulation_data_structure_3<Vb, Cb, CGAL::Sequential_tag>>;
+    CGAL::Delaunay_triangulation_3<DelaunayTraits,
+                                   CGAL::Triangulation_data_structure_3<Vb, Cb, CGAL::Sequential_tag>>;
 #ifdef CGAL_LINKED_WITH_TBB
 using DelaunayPar =
-    CGAL::Delaunay_triangulation_3<K, CGAL::Triangulation_data_structure_3<Vb, Cb, CGAL::Parallel_tag>>;
+    CGAL::Delaunay_triangulation_3<DelaunayTraits,
+                                   CGAL::Triangulation_data_structure_3<Vb, Cb, CGAL::Parallel_tag>>;
 #endif
 
 constexpr double kPi = 3.14159265358979323846;

@@ -14,6 +14,9 @@ endfunction()
 # Medial axis tests (issue: Medial axis) go below this line.
 medial_grasp_medial_test(test_medial_axis)
 medial_grasp_medial_test(test_medial_axis_objects)
+# The floating-point filter of the Delaunay insertion's coplanar in-circle test, against CGAL's.
+medial_grasp_medial_test(test_coplanar_circle_filter)
+target_link_libraries(test_coplanar_circle_filter PRIVATE CGAL::CGAL)
 
 # Slice analysis and candidate tests (issue: Slices and candidates) go below this line.
 medial_grasp_medial_test(test_slice_analysis)
