@@ -59,7 +59,8 @@ if(BUILD_TESTING)
                        PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
   # Faults and load over DDS (issue 9): burst to a slow subscriber, frozen sampler, killed
-  # evaluator; DDS domains 221-229. dds_burst_peer is the burst's publisher process.
+  # evaluator, a dead evaluator's result only the evaluators got; DDS domains 221-229.
+  # dds_burst_peer is the burst's publisher process.
   add_executable(dds_burst_peer dds_burst_peer.cpp)
   target_link_libraries(dds_burst_peer PRIVATE medial_grasp_interfaces::medial_grasp_dds)
   medial_grasp_configure_target(dds_burst_peer)

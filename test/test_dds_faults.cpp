@@ -4,7 +4,9 @@
 //  - a SIGSTOPped SurfaceSampler is reported (PlannerStatus FAILED, stage "liveliness", naming it)
 //    by the health_monitor within its status deadline + 100 ms;
 //  - a SIGKILLed GraspEvaluator is detected by the others (its candidates reassigned) within
-//    1.5 x its lease, and the request completes with every candidate exactly once.
+//    1.5 x its lease, and the request completes with every candidate exactly once;
+//  - the last result of a dead evaluator that reached the other evaluators but not the collector
+//    is published again by them when its lease lapses (the request completes).
 // Measured figures are printed as "[ measured ]" lines.
 
 #include <signal.h>
@@ -14,12 +16,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -29,12 +33,15 @@
 #include <nlohmann/json.hpp>
 
 #include <medial_grasp_interfaces/msg/GraspResultsPubSubTypes.h>
+#include <medial_grasp_interfaces/msg/ObjectRequestPubSubTypes.h>
 #include <medial_grasp_interfaces/msg/PlannerStatusPubSubTypes.h>
 
 #include "medial_grasp/interfaces/participant.hpp"
 #include "medial_grasp/interfaces/qos.hpp"
+#include "medial_grasp/interfaces/typed_publisher.hpp"
 #include "medial_grasp/interfaces/typed_subscriber.hpp"
 #include "medial_grasp/pipeline/components.hpp"
+#include "medial_grasp/pipeline/message_conversion.hpp"
 
 namespace fs = std::filesystem;
 namespace dds = medial_grasp::dds;
@@ -371,6 +378,131 @@ TEST(DdsFaults, KilledEvaluatorIsDetectedWithinOneAndAHalfLeases) {
   EXPECT_EQ(pipeline.interrupt(), 0);
   EXPECT_EQ(e2.interrupt(), 0);
   EXPECT_EQ(e3.interrupt(), 0);
+}
+
+// A reliable writer that dies cannot repair: a killed evaluator's last result once reached the
+// other evaluators but not the collector, they never redid it and the request never completed
+// (1 of 44 runs of the test above). Here this test is that evaluator, deterministically: it beats
+// as worker "ghost" on the evaluator status topic, publishes the result of one candidate once the
+// two evaluators hold the request (before they start: they wait two heartbeats for a peer that has
+// not announced the request) while no collector exists, and goes silent with its writers deleted,
+// as after a SIGKILL. The collector starts after that and can only get the result from the
+// evaluators publishing it again when the ghost's lease lapses.
+TEST(DdsFaults, DeadEvaluatorsResultThatOnlyTheEvaluatorsGotReachesTheCollector) {
+  constexpr int kDomain = 225;
+  constexpr double kGhostEpsilon = 0.0421;  // Marks the ghost's outcome in the result file.
+  const fs::path dir = temp_dir("lost");
+  const std::string d = dds_flags(kDomain);
+  Child pipeline(cli("serve --components surface_sampler,medial_analyzer,grasp_evaluator --workers 2 --verbose" + d),
+                 dir / "pipeline.log");
+  ASSERT_TRUE(pipeline.wait_for("serving", std::chrono::seconds(30))) << pipeline.log();
+
+  medial_grasp::PlanRequest request;
+  request.options.object = "salt_can";
+  request.options.resolution = 0.02;
+  request.options.d_back = {0.0};
+  request.options.seed = 5;
+  request.header.request_id = "lost-result-" + std::to_string(::getpid());
+  request.header.object_id = "salt_can";
+  msg::ObjectRequest request_message;
+  ASSERT_TRUE(medial_grasp::request_to_message(request, &request_message).ok());
+
+  dds::Participant participant(test_participant(kDomain, false));
+  dds::TypedPublisher<msg::ObjectRequestPubSubType> requests(participant, dds::kTopicObjectRequest,
+                                                             dds::QosProfile::kRequests);
+  auto ghost_beats = std::make_unique<dds::TypedPublisher<msg::PlannerStatusPubSubType>>(
+      participant, medial_grasp::kTopicEvaluatorStatus, dds::QosProfile::kStatus);
+  auto ghost_results = std::make_unique<dds::TypedPublisher<msg::GraspResultsPubSubType>>(
+      participant, dds::kTopicGraspResults, dds::QosProfile::kResults);
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::set<std::string> holding;  // Evaluators that announced the request.
+  std::uint32_t generated = 0;
+  dds::TypedSubscriber<msg::PlannerStatusPubSubType> beats(
+      participant, medial_grasp::kTopicEvaluatorStatus, dds::QosProfile::kStatus, [&](const msg::PlannerStatus& m) {
+        const std::string worker = m.header().frame_id().to_string();
+        if (m.header().request_id().to_string() != request.header.request_id || worker == "ghost") return;
+        std::lock_guard<std::mutex> lock(mutex);
+        holding.insert(worker);
+        generated = m.candidates_generated();
+        cv.notify_all();
+      });
+  // The ghost is alive ("*") every 250 ms, serve's heartbeat, until it dies.
+  std::atomic<bool> ghost_alive{true};
+  std::thread ghost([&] {
+    medial_grasp::PlannerStatusInfo alive;
+    alive.header.request_id = "*";
+    alive.header.frame_id = "ghost";
+    alive.state = medial_grasp::PlannerState::kRunning;
+    alive.stage = "alive";
+    while (ghost_alive) {
+      ++alive.header.seq;
+      msg::PlannerStatus m;
+      medial_grasp::status_to_message(alive, &m);
+      ghost_beats->publish(m);
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    }
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));  // The evaluators know the ghost.
+
+  // The request (VOLATILE: again every 500 ms) until both evaluators hold it.
+  std::uint32_t total = 0;
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    const auto deadline = Clock::now() + std::chrono::seconds(60);
+    while (holding.size() < 2 && Clock::now() < deadline) {
+      lock.unlock();
+      requests.publish(request_message);
+      lock.lock();
+      cv.wait_for(lock, std::chrono::milliseconds(500), [&] { return holding.size() >= 2; });
+    }
+    total = generated;
+  }
+  ASSERT_GE(total, 2u) << pipeline.log();
+  // The middle candidate: its owner works upwards from 0, its helper from the end.
+  const std::uint32_t lost = total / 2;
+  msg::GraspResults out;
+  medial_grasp::MessageHeader header = request.header;
+  header.frame_id = "object";
+  header.seq = 1;
+  medial_grasp::header_to_message(header, &out.header());
+  medial_grasp::GraspRecord outcome;
+  outcome.epsilon = kGhostEpsilon;
+  msg::GraspResult result;
+  ASSERT_TRUE(medial_grasp::grasp_result_to_message(lost, outcome, &result).ok());
+  out.results().push_back(result);
+  ASSERT_TRUE(ghost_results->publish(out).ok());
+  ASSERT_TRUE(ghost_results->wait_for_acknowledgments(std::chrono::milliseconds(5000)).ok());
+  // Death: no goodbye, the writers (and the only copy of that sample) gone.
+  ghost_alive = false;
+  ghost.join();
+  ghost_results.reset();
+  ghost_beats.reset();
+  const long long died_at = wall_ms();
+
+  Child collector(cli("serve --components result_collector --out-dir '" + dir.string() + "'" + d), dir / "collector.log");
+  ASSERT_TRUE(collector.wait_for("serving", std::chrono::seconds(30))) << collector.log();
+  const fs::path file = dir / (request.header.request_id + ".json");
+  const auto deadline = Clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(file) && Clock::now() < deadline) {
+    requests.publish(request_message);  // For the late collector.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  }
+  ASSERT_TRUE(fs::exists(file)) << "no complete result (ghost died at " << died_at << " ms since epoch)\n--- collector:\n"
+                                << collector.log() << "\n--- pipeline:\n" << pipeline.log();
+  const Json j = Json::parse(read_text(file));
+  const Json& grasps = j.at("grasps");
+  ASSERT_EQ(j.at("counts").at("candidates").get<std::uint32_t>(), total);
+  ASSERT_EQ(grasps.size(), static_cast<std::size_t>(total));
+  for (std::size_t i = 0; i < grasps.size(); ++i) EXPECT_EQ(grasps[i].at("id").get<std::size_t>(), i);
+  // The ghost's outcome, not a re-evaluation: no evaluator evaluated that candidate.
+  EXPECT_DOUBLE_EQ(grasps[lost].at("epsilon").get<double>(), kGhostEpsilon);
+  const std::string log = pipeline.log();
+  EXPECT_EQ(log.find("request " + request.header.request_id + " candidate " + std::to_string(lost) + "\n"),
+            std::string::npos);
+  EXPECT_NE(log.find("worker ghost lapsed: publishing again"), std::string::npos) << log;
+  EXPECT_EQ(collector.interrupt(), 0);
+  EXPECT_EQ(pipeline.interrupt(), 0);
 }
 
 }  // namespace
