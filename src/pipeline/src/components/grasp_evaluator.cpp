@@ -9,12 +9,20 @@
 // never collide and the last worker is not waited for). Evaluation is therefore at-least-once (a
 // frozen worker that wakes up, or an owner meeting its helper, may repeat one) and the collector
 // deduplicates.
+// A reliable writer that dies cannot repair: a killed worker's last result may reach some readers
+// and not others (seen: the evaluators, not the collector; they never redid it and the request
+// never completed). So every worker keeps the results it received from others (not its own, whose
+// writer lives) for recent_window() = 2 leases, also after its job finished, and when a peer's
+// liveness ("*") lapses it publishes again, one GraspResults per request, those received within
+// that window. GraspResults carry no producer (header.frame_id stays the geometry's frame), so a
+// lapse also repeats live peers' recent results: duplicates the collector drops.
 
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <condition_variable>
 #include <deque>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -53,6 +61,19 @@ std::uint64_t mix(std::uint64_t z) {
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return z ^ (z >> 31);
 }
+
+// A result received on GraspResults (or, with `own`, published here: then `result` is empty).
+struct ReceivedResult {
+  Clock::time_point received;
+  bool own = false;
+  msg::GraspResult result;
+};
+
+// The recent results of one request, by candidate id.
+struct RecentResults {
+  MessageHeader header;
+  std::map<std::uint32_t, ReceivedResult> by_candidate;
+};
 
 struct Job {
   PlanRequest request;
@@ -193,6 +214,8 @@ class GraspEvaluator final : public Component {
     }
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = jobs_.find(header.request_id);
+    if (it == jobs_.end() && finished_.count(header.request_id) == 0) return;
+    remember_results_locked(header, m);
     if (it == jobs_.end()) return;
     Job& job = *it->second;
     for (const msg::GraspResult& r : m.results()) mark_done_locked(job, r.candidate_id());
@@ -240,6 +263,53 @@ class GraspEvaluator final : public Component {
       job.done[candidate_id] = 1;
       --job.remaining;
     }
+  }
+
+  // Keeps the results of `m` not published here, each with the time it was first received, for
+  // republish_recent_locked(); forgets those older than recent_window().
+  void remember_results_locked(const MessageHeader& header, const msg::GraspResults& m) {
+    const auto now = Clock::now();
+    forget_old_results_locked(now);
+    RecentResults& recent = recent_[header.request_id];
+    recent.header = header;
+    for (const msg::GraspResult& r : m.results()) {
+      // emplace: a result already known (or published here) keeps its first time.
+      recent.by_candidate.emplace(r.candidate_id(), ReceivedResult{now, false, r});
+    }
+  }
+
+  void forget_old_results_locked(Clock::time_point now) {
+    for (auto it = recent_.begin(); it != recent_.end();) {
+      auto& by_candidate = it->second.by_candidate;
+      for (auto r = by_candidate.begin(); r != by_candidate.end();) {
+        r = now - r->second.received > recent_window() ? by_candidate.erase(r) : std::next(r);
+      }
+      it = by_candidate.empty() ? recent_.erase(it) : std::next(it);
+    }
+  }
+
+  // How long received results are kept for a peer's lapse: a peer's last write precedes its last
+  // heartbeat by at most a heartbeat, and its lapse is seen one lease after that beat; the second
+  // lease covers the writes a dead writer had not yet repaired (its heartbeat period is 100 ms).
+  std::chrono::milliseconds recent_window() const { return std::chrono::milliseconds(2 * options_.worker_lease_ms); }
+
+  // Queues for the work thread, one GraspResults per request, the results received from others
+  // within recent_window(): the lapsed peer's last writes may not have reached every reader.
+  // Returns how many results were queued.
+  std::size_t republish_recent_locked(Clock::time_point now) {
+    forget_old_results_locked(now);
+    std::size_t n = 0;
+    for (const auto& [request_id, recent] : recent_) {
+      msg::GraspResults out;
+      for (const auto& [candidate, r] : recent.by_candidate) {
+        if (!r.own) out.results().push_back(r.result);
+      }
+      if (out.results().empty()) continue;
+      n += out.results().size();
+      header_to_message(recent.header, &out.header());
+      republish_.push_back(std::move(out));
+    }
+    return n;
   }
 
   void remember_finished_locked(const std::string& id) {
@@ -320,6 +390,18 @@ class GraspEvaluator final : public Component {
       for (const std::string& id : job_order_) {
         if (!jobs_.at(id)->load_tried) to_load = jobs_.at(id);
         if (to_load) break;
+      }
+      if (!republish_.empty()) {
+        // A peer lapsed (report_lapses_locked()): its last results may have reached only some
+        // readers (the collector deduplicates what it already has).
+        msg::GraspResults out = std::move(republish_.front());
+        republish_.pop_front();
+        out.header().seq(++seq_);
+        lock.unlock();
+        const Status s = publish_results(out);
+        lock.lock();
+        if (!s.ok() && running_) log_warning(name(), "cannot publish results again: " + s.to_string());
+        continue;
       }
       if (to_load) {
         // A new job: tell the peers at once that this worker holds it, then load its object while
@@ -421,6 +503,18 @@ class GraspEvaluator final : public Component {
     if (options_.verbose) {
       std::fprintf(stderr, "%s: request %s candidate %u\n", worker_id_.c_str(), header.request_id.c_str(), c);
     }
+    {
+      // Published here: never published again for a lapsed peer (this writer repairs its own).
+      std::lock_guard<std::mutex> lock(mutex_);
+      RecentResults& recent = recent_[header.request_id];
+      recent.header = job.request.header;
+      recent.by_candidate[c] = ReceivedResult{Clock::now(), true, msg::GraspResult()};
+    }
+    return publish_results(out);
+  }
+
+  // Publishes `out` on GraspResults.
+  Status publish_results(const msg::GraspResults& out) {
     // A reliable KEEP_ALL history full of samples a slow or frozen reader has not acknowledged
     // refuses writes (until it catches up, or its participant lease of 3 s lapses): retry with
     // backoff; a write still refused after 15 s fails the request with a report (never dropped).
@@ -478,6 +572,23 @@ class GraspEvaluator final : public Component {
     Clock::time_point next = Clock::time_point::max();
     bool lapsed = false;
     for (auto& [request_id, peers] : peers_) {
+      if (request_id == "*") {
+        // A peer's liveness: its last results may have reached only some readers.
+        for (const auto& [peer, heard] : peers) {
+          if (now - heard <= lease) {
+            next = std::min(next, heard + lease + std::chrono::milliseconds(1));
+            continue;
+          }
+          if (!lapsed_[request_id].insert(peer).second) continue;
+          const std::size_t n = republish_recent_locked(now);
+          if (n == 0) continue;
+          lapsed = true;
+          std::fprintf(stderr, "%s: worker %s lapsed: publishing again the %zu results received from others in the last "
+                       "%lld ms\n", worker_id_.c_str(), peer.c_str(), n,
+                       static_cast<long long>(recent_window().count()));
+        }
+        continue;
+      }
       if (jobs_.count(request_id) == 0) continue;
       for (const auto& [peer, heard] : peers) {
         if (now - heard <= lease) {
@@ -590,6 +701,8 @@ class GraspEvaluator final : public Component {
   std::deque<std::pair<MessageHeader, CandidateList>> pending_;
   std::map<std::string, std::map<std::string, Clock::time_point>> peers_;
   std::map<std::string, std::set<std::string>> lapsed_;  // Peers reported lapsed, per request.
+  std::map<std::string, RecentResults> recent_;  // Per request, for a peer's lapse.
+  std::deque<msg::GraspResults> republish_;       // Queued by the lease thread for the work thread.
   std::set<std::string> finished_;
   std::deque<std::string> finished_order_;
   std::atomic<std::uint64_t> seq_{0};
