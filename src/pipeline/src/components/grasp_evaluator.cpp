@@ -13,9 +13,9 @@
 // and not others (seen: the evaluators, not the collector; they never redid it and the request
 // never completed). So every worker keeps the results it received from others (not its own, whose
 // writer lives) for recent_window() = 2 leases, also after its job finished, and when a peer's
-// liveness ("*") lapses it publishes again, one GraspResults per request, those received within
-// that window. GraspResults carry no producer (header.frame_id stays the geometry's frame), so a
-// lapse also repeats live peers' recent results: duplicates the collector drops.
+// liveness ("*") lapses it publishes again those received within that window (16 per sample).
+// GraspResults carry no producer (header.frame_id stays the geometry's frame), so a lapse also
+// repeats live peers' recent results: duplicates the collector drops.
 
 #include <algorithm>
 #include <atomic>
@@ -293,21 +293,25 @@ class GraspEvaluator final : public Component {
   // lease covers the writes a dead writer had not yet repaired (its heartbeat period is 100 ms).
   std::chrono::milliseconds recent_window() const { return std::chrono::milliseconds(2 * options_.worker_lease_ms); }
 
-  // Queues for the work thread, one GraspResults per request, the results received from others
-  // within recent_window(): the lapsed peer's last writes may not have reached every reader.
-  // Returns how many results were queued.
+  // Queues for the work thread the results received from others within recent_window() (the
+  // lapsed peer's last writes may not have reached every reader), in GraspResults of at most
+  // kRepublishBatch results of one request. Returns how many results were queued.
   std::size_t republish_recent_locked(Clock::time_point now) {
+    constexpr std::size_t kRepublishBatch = 16;
     forget_old_results_locked(now);
     std::size_t n = 0;
     for (const auto& [request_id, recent] : recent_) {
-      msg::GraspResults out;
+      bool batch_open = false;
       for (const auto& [candidate, r] : recent.by_candidate) {
-        if (!r.own) out.results().push_back(r.result);
+        if (r.own) continue;
+        if (!batch_open || republish_.back().results().size() >= kRepublishBatch) {
+          batch_open = true;
+          republish_.emplace_back();
+          header_to_message(recent.header, &republish_.back().header());
+        }
+        republish_.back().results().push_back(r.result);
+        ++n;
       }
-      if (out.results().empty()) continue;
-      n += out.results().size();
-      header_to_message(recent.header, &out.header());
-      republish_.push_back(std::move(out));
     }
     return n;
   }
