@@ -18,7 +18,9 @@
 // from the fingers: with the approach line 0.03 m further along the fingers the same hand
 // envelops cylinders up to 0.15 m (LargestBall.ApproachLineFurtherAlongTheFingersWidensTheGrasp).
 // Largest enveloped cylinder against the palm centre's z (5 mm diameter steps, same grasps):
-// 0.12 -> 0.100, 0.13 -> 0.120, 0.135 -> 0.130, 0.14 -> 0.135, 0.15 and 0.16 -> 0.155.
+// 0.12 -> 0.100, 0.13 -> 0.120, 0.135 -> 0.130, 0.14 -> 0.135, 0.15 and 0.16 -> 0.155; in 1 mm
+// steps, cylinder / sphere: 0.135 -> 0.130 / 0.128, 0.15 -> 0.155 / 0.154 (2026-12-18, the
+// companion file's z edited; the palm centre stays at 0.12, see its palm_center_note).
 #include <gtest/gtest.h>
 
 #include <algorithm>

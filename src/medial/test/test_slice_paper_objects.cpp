@@ -181,10 +181,12 @@ TEST(SlicePaperObjects, CandidateCountsWithinTwiceTableI) {
 // to 0.100 m and none from 0.101 m (sim/test/test_largest_ball.cpp). That limit is set by the
 // palm centre (z = 0.12 in the companion file, chosen so a 0.10 m ball clears the thumb): with it
 // at z = 0.15 the same hand envelops up to 0.155 m, and ball and palm centre moved together give
-// the pitcher 2152 candidates at 53.9 % force closure (measured, not adopted: it moves every
-// object's figures). Salad bowl: its 504 would be 2 d_back x 252, i.e. 126 rim points with our
-// two rolls (0.4 rho apart on its 1.05 m rim) or more rolls than the paper names; no reading of
-// the open rim parameters tied to rho reaches it (one point per rho: 208), so rim_azimuths stays.
+// the pitcher 2152 candidates at 53.9 % force closure (measured, not adopted: the 6 cm cylinder
+// grasped at that palm centre lies on straight fingers and slips in the dynamic hold test; see
+// the companion file's palm_center_note). Salad bowl: its 504 would be 2 d_back x 252, i.e. 126
+// rim points with our two rolls (0.4 rho apart on its 1.05 m rim) or more rolls than the paper
+// names; no reading of the open rim parameters tied to rho reaches it (one point per rho: 208), so
+// rim_azimuths stays.
 // More rim points would not help its force closure either: 1 of the 128 rim grasps is (the thumb,
 // 0.051 m from the palm centre towards the wrist and 0.135 m out of the palm, presses the inner
 // wall near the bottom while the fingers curl over the rim onto the outer wall).
