@@ -136,11 +136,18 @@ class LargestBall : public ::testing::Test {
   HandModel hand_;
 };
 
+/// Grasps one shape at every diameter of diameters(), prints the table and returns the outcomes.
+template <typename GraspShape>
+std::vector<Outcome> sweep(const char* shape, const std::vector<double>& d, GraspShape grasp_shape) {
+  std::vector<Outcome> o;
+  for (double diameter : d) o.push_back(grasp_shape(diameter));
+  print(shape, d, o);
+  return o;
+}
+
 TEST_F(LargestBall, CylinderSweepMatchesTheCompanionFile) {
   const std::vector<double> d = diameters();
-  std::vector<Outcome> o;
-  for (double diameter : d) o.push_back(grasp_cylinder(hand_, diameter));
-  print("cylinder", d, o);
+  const std::vector<Outcome> o = sweep("cylinder", d, [&](double diameter) { return grasp_cylinder(hand_, diameter); });
   const double largest = largest_enveloped(d, o);
   EXPECT_NEAR(largest, hand_.spec().largest_ball_diameter, 1e-9);
   for (std::size_t i = 0; i < d.size(); ++i) {
@@ -155,9 +162,7 @@ TEST_F(LargestBall, CylinderSweepMatchesTheCompanionFile) {
 
 TEST_F(LargestBall, SphereSweepMatchesTheCompanionFile) {
   const std::vector<double> d = diameters();
-  std::vector<Outcome> o;
-  for (double diameter : d) o.push_back(grasp_sphere(hand_, diameter));
-  print("sphere", d, o);
+  const std::vector<Outcome> o = sweep("sphere", d, [&](double diameter) { return grasp_sphere(hand_, diameter); });
   const double largest = largest_enveloped(d, o);
   EXPECT_NEAR(largest, hand_.spec().largest_ball_diameter, 1e-9);
   for (std::size_t i = 0; i < d.size(); ++i) {
