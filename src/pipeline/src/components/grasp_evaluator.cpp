@@ -1,6 +1,8 @@
 // GraspEvaluator component: GraspCandidates -> GraspResults (paper §III), one candidate at a time
 // with the evaluator of plan(). Several workers share a request's candidates by rendezvous hashing:
-// candidate c of request r belongs to the live worker w with the largest hash(r, c, w). A worker is
+// candidate c of request r belongs to the live worker w with the largest hash(r, g(c), w), g(c) the
+// first candidate of c's run of neighbours with the same approach (the d_back variants: the
+// executor reuses their approach, measured 14 % of the evaluation CPU with 2 workers). A worker is
 // live for r while its announcements on kTopicEvaluatorStatus (every heartbeat_ms, one per request
 // it holds) are younger than worker_lease_ms. When a worker dies or freezes its announcements stop,
 // the survivors' hashes move its unfinished candidates to them; every worker also reads
@@ -75,6 +77,19 @@ struct RecentResults {
   std::map<std::uint32_t, ReceivedResult> by_candidate;
 };
 
+// For each candidate, the index of the first one of its run of neighbours that share its approach
+// (approach direction, target, roll and preshape; d_back may differ).
+std::vector<std::uint32_t> approach_groups(const std::vector<GraspCandidate>& candidates) {
+  std::vector<std::uint32_t> group(candidates.size());
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    const bool same = c > 0 && candidates[c].approach_O == candidates[c - 1].approach_O &&
+                      candidates[c].target_O == candidates[c - 1].target_O &&
+                      candidates[c].roll == candidates[c - 1].roll && candidates[c].preshape == candidates[c - 1].preshape;
+    group[c] = same ? group[c - 1] : static_cast<std::uint32_t>(c);
+  }
+  return group;
+}
+
 struct Job {
   PlanRequest request;
   CandidateList list;
@@ -82,6 +97,10 @@ struct Job {
   std::size_t remaining = 0;
   std::uint32_t evaluated_here = 0;
   std::uint64_t request_hash = 0;
+  // The first candidate of each one's run of neighbours with the same approach (Pd, Pt, roll,
+  // preshape): they differ in d_back only, and the executor reuses the approach of the previous
+  // candidate, so a run is assigned to one worker as a whole.
+  std::vector<std::uint32_t> approach_group;
   // Work starts after two heartbeats, so that the peers working on the request are known, or
   // earlier once every live evaluator has announced the request (peers_ready_locked).
   Clock::time_point start_after;
@@ -248,6 +267,7 @@ class GraspEvaluator final : public Component {
     job->done.assign(job->list.candidates.size(), 0);
     job->remaining = job->list.candidates.size();
     job->request_hash = fnv1a(request.header.request_id);
+    job->approach_group = approach_groups(job->list.candidates);
     job->start_after = Clock::now() + std::chrono::milliseconds(2 * options_.heartbeat_ms);
     const std::string id = request.header.request_id;
     if (job->remaining == 0) {
@@ -337,7 +357,7 @@ class GraspEvaluator final : public Component {
 
   // The owner of candidate c of `job` among the live workers (this one included).
   bool mine_locked(const Job& job, std::uint32_t c, Clock::time_point now) const {
-    const std::uint64_t key = mix(job.request_hash ^ mix(c));
+    const std::uint64_t key = mix(job.request_hash ^ mix(job.approach_group[c]));
     const std::uint64_t own = mix(key ^ own_hash_);
     const auto it = peers_.find(job.request.header.request_id);
     if (it == peers_.end()) return true;
@@ -353,7 +373,7 @@ class GraspEvaluator final : public Component {
   // How many live peers rank above this worker for candidate c of `job` (0: it is the owner, 1: the
   // runner-up), by the rendezvous hash of mine_locked().
   int rank_locked(const Job& job, std::uint32_t c, Clock::time_point now) const {
-    const std::uint64_t key = mix(job.request_hash ^ mix(c));
+    const std::uint64_t key = mix(job.request_hash ^ mix(job.approach_group[c]));
     const std::uint64_t own = mix(key ^ own_hash_);
     const auto it = peers_.find(job.request.header.request_id);
     if (it == peers_.end()) return 0;
