@@ -2,7 +2,7 @@
 // with the evaluator of plan(). Several workers share a request's candidates by rendezvous hashing:
 // candidate c of request r belongs to the live worker w with the largest hash(r, g(c), w), g(c) the
 // first candidate of c's run of neighbours with the same approach (the d_back variants: the
-// executor reuses their approach, measured 14 % of the evaluation CPU with 2 workers). A worker is
+// executor reuses their approach: split, 2 workers spent 10 % more CPU, measured). A worker is
 // live for r while its announcements on kTopicEvaluatorStatus (every heartbeat_ms, one per request
 // it holds) are younger than worker_lease_ms. When a worker dies or freezes its announcements stop,
 // the survivors' hashes move its unfinished candidates to them; every worker also reads
