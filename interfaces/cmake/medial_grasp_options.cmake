@@ -29,6 +29,12 @@ function(medial_grasp_configure_target target)
       target_compile_options(${target} PRIVATE -fsanitize=${MEDIAL_GRASP_SANITIZE} -fno-omit-frame-pointer
                                                -fno-sanitize-recover=undefined)
       target_link_options(${target} PUBLIC -fsanitize=${MEDIAL_GRASP_SANITIZE})
+      # Eigen's EIGEN_STRONG_INLINE is a plain `inline` on gcc and clang; with a sanitizer check in
+      # every accessor the inliner leaves Eigen's tiny evaluators out of line (and shared libraries
+      # then call the first DSO's copy through the PLT). Forced inline, the checks stay and the
+      # sanitized simulation runs 5.5x faster (measured: salt can at 3 cm, 160 candidates,
+      # 16.9 -> 3.1 CPU-s at -O1; test/sanitizers/README.md).
+      target_compile_definitions(${target} PRIVATE EIGEN_STRONG_INLINE=EIGEN_ALWAYS_INLINE)
       if(MEDIAL_GRASP_SANITIZE_IGNORELIST AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
         # A copy named by the list's digest: a changed list changes the command line, so make and
         # ccache rebuild (ccache 4.7 hashes neither the contents of -fsanitize-ignorelist files nor,
