@@ -90,6 +90,13 @@ std::vector<std::uint32_t> approach_groups(const std::vector<GraspCandidate>& ca
   return group;
 }
 
+// A request's object, hand and evaluator, loaded once.
+struct LoadedObject {
+  Status status;
+  std::unique_ptr<detail::LoadedPlan> loaded;
+  std::unique_ptr<detail::CandidateEvaluator> evaluator;
+};
+
 struct Job {
   PlanRequest request;
   CandidateList list;
@@ -196,6 +203,11 @@ class GraspEvaluator final : public Component {
     }
     std::lock_guard<std::mutex> lock(mutex_);
     cache_.put(request);
+    // Load the object while the sampler and the analyzer work on it (the candidates come later).
+    if (jobs_.count(request.header.request_id) == 0 && finished_.count(request.header.request_id) == 0) {
+      to_preload_.push_back(request.header.request_id);
+      if (to_preload_.size() > kMaxPreloaded) to_preload_.pop_front();
+    }
     for (auto it = pending_.begin(); it != pending_.end(); ++it) {
       if (it->first.request_id == request.header.request_id) {
         add_job_locked(request, std::move(it->second));
@@ -473,6 +485,32 @@ class GraspEvaluator final : public Component {
           }
         }
       }
+      if (!job && !to_preload_.empty()) {
+        const std::string id = to_preload_.front();
+        to_preload_.pop_front();
+        const PlanRequest* request = cache_.find(id);
+        if (request == nullptr || jobs_.count(id) != 0 || preloaded_.count(id) != 0) continue;
+        const PlanRequest copy = *request;
+        lock.unlock();
+        auto object = std::make_unique<LoadedObject>();
+        object->status = load_object(copy, object.get());
+        lock.lock();
+        if (finished_.count(id) != 0) continue;
+        preloaded_[id] = std::move(object);
+        preloaded_order_.push_back(id);
+        while (preloaded_order_.size() > kMaxPreloaded) {
+          preloaded_.erase(preloaded_order_.front());
+          preloaded_order_.pop_front();
+        }
+        continue;
+      }
+      if (!job && !outbox_.results().empty()) {
+        lock.unlock();
+        const Status s = flush_results();
+        lock.lock();
+        if (!s.ok() && running_) log_warning(name(), "cannot publish results: " + s.to_string());
+        continue;
+      }
       if (!job) {
         // Nothing of ours: wait for data, or for a peer's lease to lapse.
         cv_.wait_for(lock, std::chrono::milliseconds(std::max(10, options_.heartbeat_ms / 2)));
@@ -498,19 +536,20 @@ class GraspEvaluator final : public Component {
       ++job->evaluated_here;
       finish_if_done_locked(job->request.header.request_id);
     }
+    // Stopping: what waits in the outbox goes out if it can (the peers redo it otherwise).
+    lock.unlock();
+    if (!outbox_.results().empty()) flush_results();
   }
 
-  // Loads the job's object on first use, evaluates one candidate and publishes its outcome.
+  // Loads the job's object on first use, evaluates one candidate and queues its outcome for
+  // publication (enqueue_result()).
   Status evaluate(Job& job, std::uint32_t c) {
     if (!job.load_status.ok()) return job.load_status;
     if (!job.evaluator) {
       Status s = load(job);
       if (!s.ok()) return s;
     }
-    msg::GraspResults out;
-    MessageHeader header = job.request.header;
-    header.seq = ++seq_;
-    header_to_message(header, &out.header());
+    const MessageHeader& header = job.request.header;
     msg::GraspResult result;
     try {
       const GraspRecord g = job.evaluator->evaluate(job.list.candidates[c], 0);
@@ -523,7 +562,6 @@ class GraspEvaluator final : public Component {
       const std::string what = e.what();
       result.diagnostic(what.substr(0, 256));
     }
-    out.results().push_back(std::move(result));
     if (options_.verbose) {
       std::fprintf(stderr, "%s: request %s candidate %u\n", worker_id_.c_str(), header.request_id.c_str(), c);
     }
@@ -534,7 +572,34 @@ class GraspEvaluator final : public Component {
       recent.header = job.request.header;
       recent.by_candidate[c] = ReceivedResult{Clock::now(), true, msg::GraspResult()};
     }
-    return publish_results(out);
+    return enqueue_result(header, std::move(result));
+  }
+
+  // Results go out in samples of up to kMaxBatch, at most kFlushInterval after the first of them
+  // was evaluated, and whenever the work thread runs out of candidates: one write (and one wake-up
+  // of every reader) per batch rather than per candidate. Unpublished results of a worker that
+  // dies are redone by the others, like the candidates it had not reached. Work thread only.
+  Status enqueue_result(const MessageHeader& request_header, msg::GraspResult result) {
+    if (!outbox_.results().empty() && outbox_header_.request_id != request_header.request_id) {
+      if (Status s = flush_results(); !s.ok()) return s;
+    }
+    if (outbox_.results().empty()) {
+      outbox_header_ = request_header;
+      outbox_since_ = Clock::now();
+    }
+    outbox_.results().push_back(std::move(result));
+    if (outbox_.results().size() >= kMaxBatch || Clock::now() - outbox_since_ >= kFlushInterval) return flush_results();
+    return Status();
+  }
+
+  Status flush_results() {
+    if (outbox_.results().empty()) return Status();
+    MessageHeader header = outbox_header_;
+    header.seq = ++seq_;
+    header_to_message(header, &outbox_.header());
+    const Status s = publish_results(outbox_);
+    outbox_.results().clear();
+    return s;
   }
 
   // Publishes `out` on GraspResults.
@@ -550,12 +615,36 @@ class GraspEvaluator final : public Component {
     });
   }
 
+  // The job's object: preloaded when its ObjectRequest came first, loaded here otherwise.
   Status load(Job& job) {
-    const PlanOptions& options = job.request.options;
+    std::unique_ptr<LoadedObject> object;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = preloaded_.find(job.request.header.request_id);
+      if (it != preloaded_.end()) {
+        object = std::move(it->second);
+        preloaded_.erase(it);
+        preloaded_order_.erase(std::remove(preloaded_order_.begin(), preloaded_order_.end(), job.request.header.request_id),
+                               preloaded_order_.end());
+      }
+    }
+    if (!object) {
+      object = std::make_unique<LoadedObject>();
+      object->status = load_object(job.request, object.get());
+    }
+    if (!object->status.ok()) return object->status;
+    job.loaded = std::move(object->loaded);
+    job.evaluator = std::move(object->evaluator);
+    return Status();
+  }
+
+  // Loads the object, hand and evaluator of `request` into `out`.
+  static Status load_object(const PlanRequest& request, LoadedObject* out) {
+    const PlanOptions& options = request.options;
     auto loaded = std::make_unique<detail::LoadedPlan>();
-    detail::InlineObject inline_object{job.request.mesh, job.request.warnings, job.request.has_inline_octomap ? &job.request.octomap : nullptr};
+    detail::InlineObject inline_object{request.mesh, request.warnings, request.has_inline_octomap ? &request.octomap : nullptr};
     PlanResult scratch;
-    Status s = detail::load_stage(options, job.request.has_inline_mesh || job.request.has_inline_octomap ? &inline_object : nullptr, loaded.get(), &scratch);
+    Status s = detail::load_stage(options, request.has_inline_mesh || request.has_inline_octomap ? &inline_object : nullptr, loaded.get(), &scratch);
     if (!s.ok()) return s;
     // The object properties the evaluator needs (centre of mass, max radius, support height): of
     // the mesh, or for OctoMaps of the map's samples, exactly as the sampling stage gives them.
@@ -565,9 +654,9 @@ class GraspEvaluator final : public Component {
     s = detail::sampling_stage(props_options, *loaded, &props);
     if (!s.ok()) return s;
     detail::set_object_info(props, &scratch.object);
-    s = detail::make_evaluator(loaded->hand, loaded->in.mesh, scratch.object, options, 1, &job.evaluator);
+    s = detail::make_evaluator(loaded->hand, loaded->in.mesh, scratch.object, options, 1, &out->evaluator);
     if (!s.ok()) return s;
-    job.loaded = std::move(loaded);
+    out->loaded = std::move(loaded);
     return Status();
   }
 
@@ -723,6 +812,17 @@ class GraspEvaluator final : public Component {
   std::map<std::string, std::shared_ptr<Job>> jobs_;
   std::vector<std::string> job_order_;
   std::deque<std::pair<MessageHeader, CandidateList>> pending_;
+  // Results evaluated here and not yet published (work thread only; enqueue_result()).
+  static constexpr std::size_t kMaxBatch = 8;
+  static constexpr std::chrono::milliseconds kFlushInterval{20};
+  msg::GraspResults outbox_;
+  MessageHeader outbox_header_;
+  Clock::time_point outbox_since_;
+  // Requests whose object the work thread loads before their candidates arrive, and those loaded.
+  static constexpr std::size_t kMaxPreloaded = 4;
+  std::deque<std::string> to_preload_;
+  std::map<std::string, std::unique_ptr<LoadedObject>> preloaded_;
+  std::deque<std::string> preloaded_order_;
   std::map<std::string, std::map<std::string, Clock::time_point>> peers_;
   std::map<std::string, std::set<std::string>> lapsed_;  // Peers reported lapsed, per request.
   std::map<std::string, RecentResults> recent_;  // Per request, for a peer's lapse.
