@@ -54,6 +54,9 @@ if(BUILD_TESTING)
   target_compile_definitions(test_dds_components PRIVATE MEDIAL_GRASP_CLI="${medial_grasp_cli_file}"
                              MEDIAL_GRASP_KEYSTORE_SCRIPT="${MEDIAL_GRASP_REPO_ROOT}/scripts/keystore"
                              MEDIAL_GRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  if(MEDIAL_GRASP_SANITIZE)
+    target_compile_definitions(test_dds_components PRIVATE MEDIAL_GRASP_SANITIZED=1)
+  endif()
   # RUN_SERIAL: lease and liveliness timings must not compete with other tests under ctest -j.
   gtest_discover_tests(test_dds_components DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
                        PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)

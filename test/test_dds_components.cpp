@@ -2,8 +2,9 @@
 // `medial_grasp plan`, in one process, one component per process, with three evaluators, and with
 // an evaluator killed (SIGKILL) or frozen (SIGSTOP) mid-request, OctoMaps inline, 40 % datagram loss
 // on the evaluators' transports. Loopback only, one DDS domain id (211-220)
-// per test. Objects are planned coarsely (resolution 0.02 m, one back-off distance) to keep each
-// test well under a minute.
+// per test. Objects are planned coarsely (resolution 0.02 m, one back-off distance; 0.03 m against
+// the sanitizer build's tool, which evaluates a candidate 10-20 times slower) to keep each test well
+// under a minute.
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -28,9 +29,14 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+#ifndef MEDIAL_GRASP_SANITIZED
+#define MEDIAL_GRASP_SANITIZED 0
+#endif
+
 const std::string kCli = MEDIAL_GRASP_CLI;
 // Planning options shared by `plan` and `request`.
-const std::string kPlanOptions = "--resolution 0.02 --d-back 0 --seed 5";
+const std::string kPlanOptions = std::string("--resolution ") + (MEDIAL_GRASP_SANITIZED ? "0.03" : "0.02") +
+                                 " --d-back 0 --seed 5";
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);
@@ -321,8 +327,10 @@ TEST(DdsComponents, EnforcedSecurityAnswersAnAuthenticatedClientOnly) {
 
 TEST(DdsComponents, EvaluatorJoiningMidRequestTakesAShareOfWhatIsLeft) {
   // The paper's 1 cm resolution (one back-off distance) gives the first evaluator several seconds of
-  // work, time for a second one to start, be discovered and take its share of the rest.
-  const std::string options = "--resolution 0.01 --d-back 0 --seed 5";
+  // work, time for a second one to start, be discovered and take its share of the rest (2 cm is as
+  // much work for the sanitizer build's tool).
+  const std::string options = std::string("--resolution ") + (MEDIAL_GRASP_SANITIZED ? "0.02" : "0.01") +
+                              " --d-back 0 --seed 5";
   const fs::path dir = temp_dir("join");
   Child pipeline("serve --components surface_sampler,medial_analyzer" + dds(218), dir / "pipeline.log");
   Child first("serve --components grasp_evaluator --verbose --instance first" + dds(218), dir / "first.log");
