@@ -1,7 +1,7 @@
 // Integration tests of the DDS components (issue 8): `medial_grasp serve` / `request` against
 // `medial_grasp plan`, in one process, one component per process, with three evaluators, and with
 // an evaluator killed (SIGKILL) or frozen (SIGSTOP) mid-request, OctoMaps inline, 40 % datagram loss
-// on the evaluators' transports. Loopback only, one DDS domain id (211-220)
+// on the evaluators' transports. Loopback only, one DDS domain id (210-220)
 // per test. Objects are planned coarsely (resolution 0.02 m, one back-off distance; 0.03 m against
 // the sanitizer build's tool, which evaluates a candidate 10-20 times slower) to keep each test well
 // under a minute.
@@ -13,7 +13,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <set>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -245,6 +247,62 @@ TEST(DdsComponents, OneComponentPerProcessWithThreeEvaluatorsGivesTheSameResult)
   ASSERT_EQ(collected.size(), 1u) << collector.log();
   expect_same_result(plan, collected[0]);
   for (Child* c : {&sampler, &analyzer, &e1, &e2, &e3, &collector}) EXPECT_EQ(c->interrupt(), 0) << c->log();
+}
+
+TEST(DdsComponents, DBackVariantsOfOneApproachAreEvaluatedByOneWorker) {
+  // Candidates that differ only in d_back are adjacent, and the executor reuses the approach of
+  // the previous one: two workers split them by approach run, not by candidate. A few runs may
+  // still be split: where an owner meets its helper (help goes from the end of the list) and while
+  // the workers have not heard each other yet (measured: 1-3 of 160 runs; 71 of 160 when the hash
+  // is taken of each candidate).
+  const fs::path dir = temp_dir("approach_runs");
+  const std::string options = std::string("--resolution ") + (MEDIAL_GRASP_SANITIZED ? "0.03" : "0.02") +
+                              " --d-back 0 0.025 --seed 5";
+  Child pipeline("serve --components surface_sampler,medial_analyzer" + dds(210), dir / "pipeline.log");
+  Child a("serve --components grasp_evaluator --verbose --instance a" + dds(210), dir / "a.log");
+  Child b("serve --components grasp_evaluator --verbose --instance b" + dds(210), dir / "b.log");
+  for (const Child* c : {&pipeline, &a, &b}) {
+    ASSERT_TRUE(c->wait_for("serving", std::chrono::seconds(30))) << c->log();
+  }
+  const fs::path out = dir / "dds_salt_can.json";
+  ASSERT_EQ(run("request salt_can " + options + dds(210) + " --workers 2 --timeout 120 --out '" + out.string() + "'",
+                dir / "request.log"),
+            0)
+      << read_text(dir / "request.log");
+  expect_each_candidate_once(out);
+  // Which workers evaluated each candidate: their --verbose lines "<id>: request <r> candidate <c>".
+  std::map<std::size_t, std::set<int>> workers_of;
+  for (int w = 0; w < 2; ++w) {
+    std::istringstream log((w == 0 ? a : b).log());
+    for (std::string line; std::getline(log, line);) {
+      const std::size_t p = line.rfind(" candidate ");
+      if (p != std::string::npos) workers_of[std::stoul(line.substr(p + 11))].insert(w);
+    }
+  }
+  const Json grasps = Json::parse(read_text(out)).at("grasps");
+  const auto approach = [&](std::size_t i) {
+    const Json& g = grasps[i];
+    return Json::array({g.at("approach"), g.at("target"), g.at("roll"), g.at("preshape")});
+  };
+  int runs = 0, two_variant_runs = 0, split_runs = 0;
+  for (std::size_t first = 0; first < grasps.size();) {
+    std::size_t end = first + 1;
+    while (end < grasps.size() && approach(end) == approach(first)) ++end;
+    std::set<int> by;
+    for (std::size_t i = first; i < end; ++i) by.insert(workers_of[i].begin(), workers_of[i].end());
+    ++runs;
+    if (end - first >= 2) ++two_variant_runs;
+    if (by.size() > 1) ++split_runs;
+    first = end;
+  }
+  std::printf("[ measured ] %d approach runs (%d with both d_back values), %d split between the workers; "
+              "worker a %d, b %d candidates\n",
+              runs, two_variant_runs, split_runs, a.occurrences(" candidate "), b.occurrences(" candidate "));
+  EXPECT_GT(two_variant_runs, runs / 2) << "the d_back variants are not adjacent";
+  EXPECT_GT(a.occurrences(" candidate "), 0);
+  EXPECT_GT(b.occurrences(" candidate "), 0);
+  EXPECT_LE(split_runs, runs / 20);
+  for (Child* c : {&pipeline, &a, &b}) EXPECT_EQ(c->interrupt(), 0) << c->log();
 }
 
 TEST(DdsComponents, EvaluatorKilledMidRequestLosesNothing) {
