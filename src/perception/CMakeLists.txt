@@ -38,6 +38,17 @@ target_link_libraries(medial_grasp_perception
   PRIVATE CGAL::CGAL ${OCTOMAP_LIBRARIES})
 medial_grasp_configure_target(medial_grasp_perception)
 
+# The parser helper: untrusted files are parsed in this separate process (parser_process.hpp). It
+# sits in medial_grasp_perception/ beside the library, in the build tree as in the install tree,
+# where the library looks for it; it is not a user command (not on PATH).
+add_executable(medial_grasp_parser parser_main.cpp)
+target_link_libraries(medial_grasp_parser PRIVATE medial_grasp_perception)
+medial_grasp_configure_target(medial_grasp_parser)
+set_target_properties(medial_grasp_parser PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY $<TARGET_FILE_DIR:medial_grasp_perception>/medial_grasp_perception
+  INSTALL_RPATH "$ORIGIN/.." INSTALL_RPATH_USE_LINK_PATH ON)
+install(TARGETS medial_grasp_parser RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/medial_grasp_perception)
+
 medial_grasp_install_package(${PROJECT_NAME} perception
   TARGETS medial_grasp_perception
   DEPENDENCIES medial_grasp_interfaces "Eigen3 3.3 NO_MODULE")

@@ -6,15 +6,19 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <octomap/OcTree.h>
@@ -22,7 +26,7 @@
 
 #include "medial_grasp/perception/mesh_query.hpp"
 #include "sample_merger.hpp"
-#include "soup_reader.hpp"
+#include "parser_process.hpp"
 
 namespace medial_grasp {
 
@@ -83,10 +87,9 @@ std::string octomap_error_line(int log_fd) {
   return "";
 }
 
-// Child: parse with octomap, check the tree (type, complete data, resolution, size), send back
-// its resolution and its nodes (writeData, no header).
-int load_child(int fd, void* ctx) {
-  auto* job = static_cast<LoadJob*>(ctx);
+// Helper side: parse with octomap, check the tree (type, complete data, resolution, size), send
+// back its resolution and its nodes (writeData, no header).
+int load_child(int fd, LoadJob* job) {
   // octomap reports its reasons on stderr: capture them for the status.
   const int log_fd = ::memfd_create("octomap_log", MFD_CLOEXEC);
   if (log_fd >= 0) ::dup2(log_fd, STDERR_FILENO);
@@ -161,6 +164,27 @@ int load_child(int fd, void* ctx) {
   return 0;
 }
 
+// Reads at most `limit` bytes of `fd` to its end; false when there are more.
+bool read_bounded(int fd, std::size_t limit, std::string* out) {
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return false;
+    if (n == 0) return true;
+    if (out->size() + static_cast<std::size_t>(n) > limit) return false;
+    out->append(buf, static_cast<std::size_t>(n));
+  }
+}
+
+// The helper's arguments of a blob: binary flag and resolution, exactly (17 digits).
+std::vector<std::string> blob_arguments(const OctomapBlob& blob) {
+  std::ostringstream res;
+  res.precision(17);
+  res << blob.resolution;
+  return {blob.binary ? "1" : "0", res.str()};
+}
+
 Status load_parent(int fd, void* ctx) {
   auto* job = static_cast<LoadJob*>(ctx);
   std::uint64_t header[2] = {0, 0};
@@ -183,6 +207,27 @@ int cell_state(const octomap::OcTree& tree, const octomap::OcTreeKey& key) {
 }
 
 }  // namespace
+
+namespace detail {
+int octomap_parser_child(const std::string& mode, const std::vector<std::string>& arguments, int input_fd,
+                         int out_fd) {
+  if (arguments.size() != 2) return 2;
+  LoadJob job;
+  OctomapBlob blob;
+  if (mode == "octomap-file") {
+    job.ext = arguments[0];
+    job.path = arguments[1];
+  } else {
+    blob.binary = arguments[0] == "1";
+    char* end = nullptr;
+    blob.resolution = std::strtod(arguments[1].c_str(), &end);
+    if (end == arguments[1].c_str() || *end != '\0') return 2;
+    if (!read_bounded(input_fd, kMaxOctomapBlobBytes, &blob.data)) return 2;
+    job.blob = &blob;
+  }
+  return load_child(out_fd, &job);
+}
+}  // namespace detail
 
 OccupancyMap::OccupancyMap() : impl_(std::make_unique<Impl>()) {}
 OccupancyMap::~OccupancyMap() = default;
@@ -223,7 +268,8 @@ Status OccupancyMap::load(const std::string& path, OccupancyMap* out) {
     const std::size_t memory = std::min(std::size_t{2} << 30, (std::size_t{64} << 20) + 16 * size);
     const unsigned slow = detail::address_space_limit_enforced() ? 1 : 5;  // sanitizers run slower
     const unsigned cpu = std::min(60u, slow * (1 + static_cast<unsigned>(size >> 22)));
-    const Status s = detail::run_isolated(path, memory, cpu, &load_child, &job, &load_parent, &job);
+    const detail::ParserRequest request{"octomap-file", {ext, path}, nullptr};
+    const Status s = detail::run_isolated(path, memory, cpu, request, &load_parent, &job);
     if (!s.ok()) return s;
     // The child checked the tree; read its nodes back without octomap's chatty file header.
     double res = 0.0;
@@ -265,7 +311,8 @@ Status OccupancyMap::from_blob(const OctomapBlob& blob, const std::string& name,
     const std::size_t memory = std::min(std::size_t{2} << 30, (std::size_t{64} << 20) + 32 * size);
     const unsigned slow = detail::address_space_limit_enforced() ? 1 : 5;
     const unsigned cpu = std::min(60u, slow * (1 + static_cast<unsigned>(size >> 22)));
-    Status s = detail::run_isolated(what, memory, cpu, &load_child, &job, &load_parent, &job);
+    const detail::ParserRequest request{"octomap-blob", blob_arguments(blob), &blob.data};
+    Status s = detail::run_isolated(what, memory, cpu, request, &load_parent, &job);
     if (!s.ok()) return s;
     double res = 0.0;
     std::memcpy(&res, job.bytes.data(), sizeof res);

@@ -673,8 +673,9 @@ struct WireHeader {
   std::uint64_t error_bytes = 0;
 };
 
-int child_work(int fd, void* ctx) {
-  auto* job = static_cast<ParseJob*>(ctx);
+// The helper's side of read_polygon_soup_file(): parse `path` as `format`, write the soup (or
+// the reason) to `fd`.
+int write_parsed_soup(ParseJob* job, int fd) {
   WireHeader h;
   if (!parse(job)) {
     h.ok = 0;
@@ -755,6 +756,14 @@ Status parent_read(int fd, void* ctx) {
 
 }  // namespace
 
+int soup_parser_child(const std::vector<std::string>& arguments, int /*input_fd*/, int out_fd) {
+  if (arguments.size() != 2) return 2;
+  ParseJob job;
+  job.format = arguments[0];
+  job.path = arguments[1];
+  return write_parsed_soup(&job, out_fd);
+}
+
 Status read_polygon_soup_file(const std::string& path, const SoupLimits& limits,
                               std::vector<Eigen::Vector3d>* points,
                               std::vector<std::vector<std::size_t>>* polygons, std::string* format,
@@ -807,7 +816,8 @@ Status read_polygon_soup_file(const std::string& path, const SoupLimits& limits,
     const unsigned slow = address_space_limit_enforced() ? 1 : 5;  // sanitizers run slower
     const unsigned cpu = std::max(1u, std::min(limits.child_cpu_seconds,
                                                slow * (1 + static_cast<unsigned>(size >> 22))));
-    const Status s = run_isolated(path, memory, cpu, &child_work, &job, &parent_read, &rc);
+    const ParserRequest request{"soup", {ext, path}, nullptr};
+    const Status s = run_isolated(path, memory, cpu, request, &parent_read, &rc);
     if (!s.ok()) return s;
   } else if (!parse(&job)) {
     return invalid(path, job.error);

@@ -3,13 +3,16 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -322,39 +325,71 @@ TEST_F(ObjectLoader, BuiltinNamesAreAcceptedAsPaths) {
   EXPECT_NE(s.message().find("built-in"), std::string::npos);
 }
 
-// A crash, a CPU hog and an allocation storm inside the parser child become statuses.
-int crash(int, void*) {
-  ::raise(SIGSEGV);
-  return 0;
-}
-int spin(int, void*) {
-  volatile double x = 0;
-  for (;;) x = x + 1.0;
-  return 0;
-}
-int hog(int, void*) {
-  std::vector<std::vector<char>> blocks;
-  for (;;) {
-    blocks.emplace_back(std::size_t{64} << 20, 'x');
-    if (blocks.back()[12345] != 'x') return 1;  // keeps the allocations observable
-  }
-}
+// A crash, a CPU hog and an allocation storm inside the parser helper become statuses.
 Status unused_reader(int, void*) { return Status(StatusCode::kInternal, "no result"); }
 
-TEST(Isolation, CrashesAndLimitsBecomeStatuses) {
-  Status s = detail::run_isolated("crash.obj", std::size_t{1} << 30, 5, &crash, nullptr, &unused_reader, nullptr);
+Status run_selftest(const std::string& what, const std::string& mode, std::size_t memory, unsigned cpu) {
+  return detail::run_isolated(what, memory, cpu, detail::ParserRequest{mode, {}, nullptr}, &unused_reader, nullptr);
+}
+
+TEST(Isolation, ParserCrashBecomesInvalidInput) {
+  const Status s = run_selftest("crash.obj", "selftest-crash", std::size_t{1} << 30, 5);
   EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
-  EXPECT_NE(s.message().find("crashed"), std::string::npos) << s.message();
-  EXPECT_NE(s.message().find("crash.obj"), std::string::npos);
-  s = detail::run_isolated("spin.obj", std::size_t{1} << 30, 1, &spin, nullptr, &unused_reader, nullptr);
+  EXPECT_NE(s.message().find("crash.obj: the file parser crashed (signal 11"), std::string::npos) << s.message();
+}
+
+TEST(Isolation, ParserCpuHogBecomesTimeout) {
+  const Status s = run_selftest("spin.obj", "selftest-spin", std::size_t{1} << 30, 1);
   EXPECT_EQ(s.code(), StatusCode::kTimeout);
-  EXPECT_NE(s.message().find("CPU limit"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("spin.obj: the parser exceeded its CPU limit of 1 s"), std::string::npos) << s.message();
+}
+
+TEST(Isolation, ParserAllocationStormBecomesOutOfMemory) {
   // Under ASan / TSan there is no address-space limit (see address_space_limit_enforced()).
-  if (detail::address_space_limit_enforced()) {
-    s = detail::run_isolated("hog.obj", std::size_t{256} << 20, 10, &hog, nullptr, &unused_reader, nullptr);
-    EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
-    EXPECT_NE(s.message().find("hog.obj: the parser ran out of memory"), std::string::npos) << s.message();
+  if (!detail::address_space_limit_enforced()) GTEST_SKIP() << "no RLIMIT_AS under this sanitizer";
+  const Status s = run_selftest("hog.obj", "selftest-hog", std::size_t{256} << 20, 10);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
+  EXPECT_NE(s.message().find("hog.obj: the parser ran out of memory"), std::string::npos) << s.message();
+}
+
+TEST(Isolation, UnknownModeIsAnInternalError) {
+  const Status s = run_selftest("odd.obj", "no-such-mode", std::size_t{1} << 30, 1);
+  EXPECT_EQ(s.code(), StatusCode::kInternal);
+  EXPECT_NE(s.message().find("refused its command line (mode 'no-such-mode')"), std::string::npos) << s.message();
+}
+
+TEST(Isolation, MissingHelperIsAnInternalErrorNamingIt) {
+  ::setenv("MEDIAL_GRASP_PARSER", "/nonexistent/medial_grasp_parser", 1);
+  const Status s = run_selftest("any.obj", "selftest-crash", std::size_t{1} << 30, 1);
+  ::unsetenv("MEDIAL_GRASP_PARSER");
+  EXPECT_EQ(s.code(), StatusCode::kInternal);
+  EXPECT_NE(s.message().find("any.obj: cannot start the parser helper /nonexistent/medial_grasp_parser"),
+            std::string::npos)
+      << s.message();
+}
+
+// The helper runs in a process started from a multithreaded one with threads busy allocating:
+// the situation in which a forked child could inherit a held allocator lock.
+TEST_F(ObjectLoader, LoadsWhileOtherThreadsAllocate) {
+  const std::string path = write("cube.obj", cube_obj());
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> busy;
+  for (int t = 0; t < 4; ++t) {
+    busy.emplace_back([&stop] {
+      while (!stop.load()) {
+        std::vector<std::unique_ptr<int[]>> blocks;
+        for (int i = 0; i < 64; ++i) blocks.emplace_back(new int[16 + i]);
+      }
+    });
   }
+  int loaded = 0;
+  for (int i = 0; i < 20; ++i) {
+    LoadedObject obj;
+    if (load_object(path, &obj).ok()) ++loaded;
+  }
+  stop = true;
+  for (auto& t : busy) t.join();
+  EXPECT_EQ(loaded, 20);
 }
 
 TEST(YcbScans, LoadRepairAndSample) {
