@@ -428,6 +428,9 @@ TEST(DdsComponents, OctomapFilesTravelInlineAndGiveThePlanResult) {
   ASSERT_EQ(sh("scan salt_can --views 6 --voxel 0.01 --out raw.ot", "scan_ot.log"), 0) << read_text(dir / "scan_ot.log");
   Child serve("serve" + dds(219), dir / "serve.log");
   ASSERT_TRUE(serve.wait_for("serving", std::chrono::seconds(30))) << serve.log();
+  // 2 cm in every build: the 1 cm voxels sampled at 3 cm give the salt can no grasp (measured
+  // under ASan), which would leave nothing to compare.
+  const std::string kPlanOptions = "--resolution 0.02 --d-back 0 --seed 5";
   for (const std::string map : {"filled.bt", "raw.ot"}) {
     ASSERT_FALSE(fs::exists(fs::current_path() / map));
     ASSERT_EQ(sh("request " + map + " " + kPlanOptions + dds(219) + " --timeout 120 --out dds_" + map + ".json",

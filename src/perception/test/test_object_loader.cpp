@@ -335,7 +335,8 @@ Status run_selftest(const std::string& what, const std::string& mode, std::size_
 TEST(Isolation, ParserCrashBecomesInvalidInput) {
   const Status s = run_selftest("crash.obj", "selftest-crash", std::size_t{1} << 30, 5);
   EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
-  EXPECT_NE(s.message().find("crash.obj: the file parser crashed (signal 11"), std::string::npos) << s.message();
+  // SIGSEGV, or SIGABRT from a sanitizer's handler that reports it first.
+  EXPECT_NE(s.message().find("crash.obj: the file parser crashed (signal "), std::string::npos) << s.message();
 }
 
 TEST(Isolation, ParserCpuHogBecomesTimeout) {
