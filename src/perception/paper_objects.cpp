@@ -35,18 +35,25 @@ std::vector<Vector2d> arc(const Vector2d& c, double r, double a0, double a1, dou
 
 void append(std::vector<Vector2d>* a, const std::vector<Vector2d>& b) { a->insert(a->end(), b.begin(), b.end()); }
 
-// Bread box: 0.165 (x) x 0.108 (y), vertical sides 0.052 high, barrel-vaulted lid up to 0.080.
+// Bread box: 0.165 long, 0.108 wide, vertical sides 0.052 high, barrel-vaulted lid up to 0.080,
+// standing on one end (its length along z, the lid towards +y). The paper's bread box stands so:
+// section II-D.6 names it as the object whose planes hold "a star with ring structure, followed by
+// planes with ... preference direction structure", the slices of an upright box (its ends, then
+// the H-shaped medial axis of its cross-section, Fig. 5b). Lying on its base, its support-plane
+// slices are rectangular rings with diagonal spikes and the horizontal central sheet instead.
 TriangleMesh bread_box() {
   const double L = 0.165, W = 0.108, h_side = 0.052, H = 0.080;
   const double sag = H - h_side;
   const double R = (W * W / 4 + sag * sag) / (2 * sag);  // lid arc through both edges and apex
   const double half = std::asin(W / 2 / R);
-  std::vector<Vector2d> poly{{-W / 2, 0.0}, {W / 2, 0.0}};
-  // Arc from the +y edge over the top to the -y edge (cross-section in (y, z)).
-  auto lid = arc(Vector2d(0.0, H - R), R, kPi / 2 - half, kPi / 2 + half, kEdge);
+  // Cross-section in (x, y), centred on its bounding box: base at y = -H/2, lid apex at +H/2.
+  std::vector<Vector2d> poly{{W / 2, -H / 2}};
+  // Arc from the +x edge over the lid to the -x edge.
+  auto lid = arc(Vector2d(0.0, H / 2 - R), R, kPi / 2 - half, kPi / 2 + half, kEdge);
   append(&poly, lid);
+  poly.emplace_back(-W / 2, -H / 2);
   TriangleMesh m;
-  detail::add_extrusion(poly, 0, -L / 2, L / 2, kEdge, &m);
+  detail::add_extrusion(poly, 2, 0.0, L, kEdge, &m);
   return m;
 }
 
@@ -211,7 +218,7 @@ PaperObject paper_object(const std::string& name) {
     o.mesh = bread_box();
     o.paper_baseline_candidates = 13440;
     o.paper_medial_candidates = 632;
-    o.description = "bread box 0.165 x 0.108 x 0.080 m, vertical sides 0.052 m, barrel-vaulted lid";
+    o.description = "bread box 0.108 x 0.080 x 0.165 m standing on its end, vertical sides 0.052 m, barrel-vaulted lid on +y";
   } else if (name == "prismatic_box") {
     o.mesh = prismatic_box();
     o.paper_baseline_candidates = 8512;

@@ -16,7 +16,8 @@ namespace medial_grasp {
 /// / 16 (8 rolls x 2 d_back) is the number of those rays that hit the object.
 ///
 /// Dimensions (metres; baseline rays that hit, ours / paper target):
-/// - bread_box: 0.165 x 0.108 x 0.080, vertical sides 0.052, barrel-vaulted lid   806 / 840
+/// - bread_box: 0.108 x 0.080 x 0.165 standing on its end (§II-D.6), vertical sides
+///   0.052, barrel-vaulted lid on +y                                              806 / 840
 /// - prismatic_box: Toblerone-like triangular prism, side 0.049, 0.245 long (x)     526 / 532
 /// - salt_can: cylinder d 0.078, h 0.115, 2 mm chamfers                            488 / 494
 /// - detergent: rounded body 0.0975 x 0.063 x 0.171, neck d 0.033, cap to 0.219     796 / 792
