@@ -57,9 +57,12 @@ if(BUILD_TESTING)
   if(MEDIAL_GRASP_SANITIZE)
     target_compile_definitions(test_dds_components PRIVATE MEDIAL_GRASP_SANITIZED=1)
   endif()
-  # RUN_SERIAL: lease and liveliness timings must not compete with other tests under ctest -j.
+  # One at a time (RESOURCE_LOCK), beside the other tests: what these check (the same result as
+  # `plan`, every candidate once, nothing lost when an evaluator dies or freezes) holds on a loaded
+  # machine too; a lease that runs out under load only makes a peer redo work, which the collector
+  # deduplicates. The tests that measure lease and deadline times (test_dds_faults) run alone.
   gtest_discover_tests(test_dds_components DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
-                       PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+                       PROPERTIES TIMEOUT 300 RESOURCE_LOCK medial_grasp_dds_components)
 
   # Faults and load over DDS (issue 9): burst to a slow subscriber, frozen sampler, killed
   # evaluator, a dead evaluator's result only the evaluators got; DDS domains 221-229.
