@@ -578,11 +578,12 @@ std::string result_to_json(const PlanResult& r, bool with_geometry, int indent) 
 Status result_from_json(const std::string& text, const std::string& source, PlanResult* out) {
   Json doc = Json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (doc.is_discarded()) {
-    // Re-parse with exceptions only to obtain the byte position of the syntax error.
+    // Re-parse with exceptions only to obtain the reason: a syntax error with its byte position,
+    // or a number out of range (out_of_range 406, e.g. 1E77546).
     try {
       const Json reparsed = Json::parse(text);
       (void)reparsed;
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) {
       return Status(StatusCode::kInvalidInput, "'" + source + "' is not valid JSON: " + e.what());
     }
     return Status(StatusCode::kInvalidInput, "'" + source + "' is not valid JSON");

@@ -127,6 +127,21 @@ TEST(ResultJson, RejectsInvalidDocuments) {
   EXPECT_EQ(mg::result_from_json("[1, 2]", "array.json", &out).code(), mg::StatusCode::kInvalidInput);
 }
 
+TEST(ResultJson, NumberOutOfRangeIsInvalidInputNotACrash) {
+  // Found by fuzz_result_json (2026-12-22): nlohmann reports an overflowing number as out_of_range
+  // 406, not as a parse error; it escaped and terminated the program.
+  std::string text = mg::result_to_json(test_support::synthetic_result(true));
+  const std::size_t at = text.find("\"max_radius\": ");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 14, "0.03E77546");
+  mg::PlanResult out;
+  mg::Status s;
+  EXPECT_NO_THROW(s = mg::result_from_json(text, "huge.json", &out));
+  EXPECT_EQ(s.code(), mg::StatusCode::kInvalidInput);
+  EXPECT_NE(s.message().find("'huge.json' is not valid JSON"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("number overflow"), std::string::npos) << s.message();
+}
+
 TEST(ResultJson, PartialResultsNeedATimeoutStatus) {
   mg::PlanResult r = test_support::synthetic_result(false);
   r.counts.candidates = 10;  // 3 of 10 evaluated
