@@ -277,14 +277,16 @@ Status run_isolated(const std::string& what, std::size_t memory_bytes, unsigned 
   }
   std::ostringstream msg;
   if (timed_out) {
-    msg << what << ": the parser did not finish within " << 4 * cpu_seconds + 10 << " s and was killed";
-    return Status(StatusCode::kTimeout, msg.str());
+    msg << what << ": the parser did not finish within " << 4 * cpu_seconds + 10
+        << " s and was killed; the file is malformed or too large";
+    return Status(StatusCode::kInvalidInput, msg.str());
   }
   if (WIFSIGNALED(wstatus)) {
     const int sig = WTERMSIG(wstatus);
     if (sig == SIGXCPU || sig == SIGKILL) {
-      msg << what << ": the parser exceeded its CPU limit of " << cpu_seconds << " s (signal " << sig << ")";
-      return Status(StatusCode::kTimeout, msg.str());
+      msg << what << ": the parser exceeded its CPU limit of " << cpu_seconds << " s (signal " << sig
+          << "); the file is malformed or too large";
+      return Status(StatusCode::kInvalidInput, msg.str());
     }
     msg << what << ": the file parser crashed (signal " << sig << ", " << ::strsignal(sig)
         << "); the file is malformed or too large";

@@ -25,7 +25,9 @@ struct ParserRequest {
 /// sanitizers) and the CPU limit itself and writes its result to file descriptor 3;
 /// `read_result` runs here with the read end and must read with bounded sizes. A wall-clock bound
 /// of 4 × cpu_seconds + 10 s kills a blocked helper. The returned status names `what` and explains
-/// crashes, limits and a missing helper. Never throws.
+/// crashes, limits and a missing helper: a crash, a limit or the wall-clock kill is
+/// kInvalidInput (the file's fault, not a planner time budget), a missing or refusing helper
+/// kInternal. Never throws.
 Status run_isolated(const std::string& what, std::size_t memory_bytes, unsigned cpu_seconds,
                     const ParserRequest& request, Status (*read_result)(int fd, void* ctx), void* read_ctx);
 

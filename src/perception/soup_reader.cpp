@@ -422,9 +422,29 @@ Status check_ply(const std::string& path, std::size_t size, const SoupLimits& li
       }
       if (elements.back().name == "vertex") vertex_bytes += ply_type_bytes(p.type);
       elements.back().properties.push_back(p);
+    } else if (number > 1 && !word.empty() && word != "comment" && word != "obj_info") {
+      std::ostringstream msg;
+      msg << "PLY header line " << number << " starts with " << shown(word)
+          << ", not element, property, comment or obj_info";
+      return invalid(path, msg.str());
     }
   }
   if (binary < 0) return invalid(path, "PLY header has no format line");
+  // Other elements than vertex and face are read (and skipped) entry by entry too: their counts
+  // are bounded like those, and an element without properties must be empty (4e9 entries of
+  // nothing cost a tiny file nothing and the readers seconds of CPU).
+  for (const PlyElement& e : elements) {
+    const std::uint64_t limit = std::max<std::uint64_t>(limits.max_vertices, limits.max_faces);
+    std::ostringstream msg;
+    if (e.count > limit) {
+      msg << "PLY element " << shown(e.name) << " has " << e.count << " entries, more than the limit of " << limit;
+      return invalid(path, msg.str());
+    }
+    if (e.count > 0 && e.properties.empty()) {
+      msg << "PLY element " << shown(e.name) << " has " << e.count << " entries but no properties";
+      return invalid(path, msg.str());
+    }
+  }
   if (Status s = check_counts(path, vertices, faces, limits); !s.ok()) return s;
   // Each vertex needs at least its properties, each face a count and three indices; in ASCII at
   // least two characters per value.

@@ -247,6 +247,26 @@ TEST_F(ObjectLoader, GarbageAndLyingHeaders) {
   expect_error(write("short.stl", std::string(40, 'x')), "shorter than the 84-byte header");
 }
 
+TEST_F(ObjectLoader, PlyHeadersWithUnknownLinesOrEmptyHugeElementsAreRefused) {
+  // Found by fuzz_mesh_loader (2026-12-22): "element vurtex 4000000000" whose property lines were
+  // garbled, so it had none: the entry-by-entry walk and CGAL's reader spent seconds of CPU under
+  // ASan on a 0.8 kB file (test/fuzz/corpus/fuzz_mesh_loader/).
+  const std::string tail = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                           "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  expect_error(write("empty_huge.ply", "ply\nformat ascii 1.0\nelement vurtex 4000000000\n" + tail),
+               "PLY element 'vurtex' has 4000000000 entries, more than the limit");
+  expect_error(write("empty.ply", "ply\nformat ascii 1.0\nelement extra 7\n" + tail),
+               "PLY element 'extra' has 7 entries but no properties");
+  expect_error(write("keyword.ply", "ply\nformat ascii 1.0\noprperty float x\n" + tail),
+               "PLY header line 3 starts with 'oprperty'");
+  // Comments and obj_info lines stay allowed.
+  LoadedObject obj;
+  const std::string ok = write("commented.ply", "ply\nformat ascii 1.0\ncomment made by hand\nobj_info x\n" + tail);
+  const Status s = load_object(ok, &obj);
+  EXPECT_TRUE(s.ok()) << s.to_string();
+}
+
 TEST_F(ObjectLoader, NonFiniteCoordinatesAndBadIndices) {
   auto tris = cube_triangles();
   tris[3][1] = Eigen::Vector3f(std::numeric_limits<float>::quiet_NaN(), 0, 0);
@@ -339,9 +359,10 @@ TEST(Isolation, ParserCrashBecomesInvalidInput) {
   EXPECT_NE(s.message().find("crash.obj: the file parser crashed (signal "), std::string::npos) << s.message();
 }
 
-TEST(Isolation, ParserCpuHogBecomesTimeout) {
+TEST(Isolation, ParserCpuHogBecomesInvalidInput) {
+  // Invalid input, not a timeout: callers read kTimeout as a planner time budget that ran out.
   const Status s = run_selftest("spin.obj", "selftest-spin", std::size_t{1} << 30, 1);
-  EXPECT_EQ(s.code(), StatusCode::kTimeout);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
   EXPECT_NE(s.message().find("spin.obj: the parser exceeded its CPU limit of 1 s"), std::string::npos) << s.message();
 }
 
