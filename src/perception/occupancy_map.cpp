@@ -399,7 +399,9 @@ bool OccupancyMap::occupied_bbox(Eigen::Vector3d* min, Eigen::Vector3d* max) con
 
 bool OccupancyMap::is_occupied(const Eigen::Vector3d& p) const {
   if (!valid()) return false;
-  const octomap::OcTreeNode* node = impl_->tree->search(to_octo(p));
+  octomap::OcTreeKey key;
+  if (!p.allFinite() || !impl_->tree->coordToKeyChecked(to_octo(p), key)) return false;  // outside the tree
+  const octomap::OcTreeNode* node = impl_->tree->search(key);
   return node && impl_->tree->isNodeOccupied(node);
 }
 
@@ -522,6 +524,37 @@ SurfaceSamples sample_occupancy(const OccupancyMap& map, const SamplingOptions& 
   }
   merger.take(&out.points, &out.normals);
   return out;
+}
+
+std::size_t mark_unseen_occupied(OccupancyMap* map) {
+  if (map == nullptr || !map->valid()) throw std::invalid_argument("mark_unseen_occupied: no map");
+  Eigen::Vector3d lo, hi;
+  if (!map->occupied_bbox(&lo, &hi)) throw std::invalid_argument("mark_unseen_occupied: the map has no occupied voxel");
+  octomap::OcTree& tree = *map->impl()->tree;
+  const double res = tree.getResolution();
+  Eigen::Array3i n;
+  for (int a = 0; a < 3; ++a) n[a] = std::max(1, static_cast<int>(std::lround((hi[a] - lo[a]) / res)));
+  const double cells = static_cast<double>(n[0]) * n[1] * n[2];
+  if (cells > static_cast<double>(kMaxUnseenCells)) {
+    std::ostringstream bad;
+    bad << "mark_unseen_occupied: the occupied box holds " << cells << " cells of " << res << " m, more than "
+        << kMaxUnseenCells;
+    throw std::invalid_argument(bad.str());
+  }
+  std::size_t marked = 0;
+  for (int i = 0; i < n[0]; ++i) {
+    for (int j = 0; j < n[1]; ++j) {
+      for (int k = 0; k < n[2]; ++k) {
+        const Eigen::Vector3d p = lo + res * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5);
+        if (tree.search(to_octo(p)) != nullptr) continue;
+        tree.updateNode(to_octo(p), true, true);
+        ++marked;
+      }
+    }
+  }
+  tree.updateInnerOccupancy();
+  tree.prune();
+  return marked;
 }
 
 OccupancyMap simulate_depth_scan(const TriangleMesh& mesh, const DepthScanOptions& options,

@@ -103,6 +103,19 @@ class OccupancyMap {
 /// bad options.
 SurfaceSamples sample_occupancy(const OccupancyMap& map, const SamplingOptions& options = {});
 
+/// Most finest cells mark_unseen_occupied() visits (a 0.5 m cube at 2 mm).
+inline constexpr std::size_t kMaxUnseenCells = std::size_t{16} << 20;
+
+/// Completes a partial scan conservatively: every finest cell inside the bounding box of the
+/// occupied leaves that no view observed (unknown: neither occupied nor free) becomes occupied.
+/// The unseen back and inside of a scanned object are assumed solid up to the extent the views
+/// saw, as a planner that must not put fingers into unobserved space reads a depth scan; free
+/// cells (seen through) stay free. With views all around the object this is its solid within a
+/// voxel; from one view the object is cut at the far side of what that view saw. Returns the
+/// number of cells marked. Throws std::invalid_argument for a null or empty map or when the box
+/// holds more than kMaxUnseenCells finest cells.
+std::size_t mark_unseen_occupied(OccupancyMap* map);
+
 /// A simulated pinhole depth camera (range image) looking at the object's bounding-box centre.
 struct DepthCameraOptions {
   /// Image size [pixels].

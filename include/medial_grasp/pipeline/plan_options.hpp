@@ -71,6 +71,15 @@ struct PlanOptions {
   /// Ray spacing of the surface-normal baseline [m]; empty: the paper's 0.01 (0.02 salad bowl).
   std::optional<double> baseline_spacing;
 
+  // --- Partial views (issue 10) --------------------------------------------------------------
+  /// Plan on a simulated depth scan of the object from this many viewpoints instead of on the
+  /// model itself (0: the model). The scan (simulate_depth_scan: views on a Fibonacci sphere, one
+  /// view looks from +x) is completed by mark_unseen_occupied (unseen cells within the box the
+  /// views saw are solid); every planner then sees only the scan, and the grasps are evaluated on
+  /// the true mesh. Mesh files and built-in objects only (kInvalidInput for an OctoMap).
+  int depth_views = 0;
+  /// Leaf size of that scan's OcTree [m] (OctoMap's usual 5 mm).
+  double depth_voxel = 0.005;
   // --- §III evaluation ----------------------------------------------------------------------
   /// Coulomb friction coefficient mu (paper: 0.5).
   double friction = 0.5;

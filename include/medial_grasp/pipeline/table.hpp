@@ -64,6 +64,16 @@ struct TableRow {
   std::int64_t distinct_force_closure = 0;
   /// Single-core evaluation time to the first 10 force-closure grasps [s] (-1: fewer than 10).
   double time_to_10_fc_s = -1.0;
+  /// Median L1 epsilon of the force-closure grasps (0 when there is none).
+  double median_epsilon = 0.0;
+  /// Mean robust force-closure rate of the top grasps (PlanOptions::top, ranked by robust
+  /// quality), in [0, 1]; -1 when not computed or no grasp is force closure.
+  double robust_top_fc = -1.0;
+  /// Number of top grasps behind robust_top_fc.
+  std::int64_t robust_top_count = 0;
+  /// 0: planned on the model; n > 0: planned on a simulated depth scan from n views and evaluated
+  /// on the model (PlanOptions::depth_views).
+  int views = 0;
 };
 
 /// Options of run_table().
@@ -72,8 +82,11 @@ struct TableOptions {
   std::vector<std::string> objects;
   /// Planners, one row each per object.
   std::vector<PlannerKind> planners{PlannerKind::kMedial, PlannerKind::kSurfaceNormal, PlannerKind::kGrid};
-  /// Options shared by every plan (object and planner are overwritten).
+  /// Options shared by every plan (object, planner and depth_views are overwritten).
   PlanOptions plan;
+  /// Partial views: besides the row planned on the model, one row per entry planned on a
+  /// simulated depth scan from that many views (each > 0) and evaluated on the model.
+  std::vector<int> views;
   DistinctOptions distinct;
 };
 
@@ -81,6 +94,15 @@ struct TableOptions {
 /// row with its status and the table goes on; the returned status is the first failure (or ok).
 Status run_table(const TableOptions& options, std::vector<TableRow>* rows,
                  const ProgressCallback& progress = {}, const CancellationToken* cancel = nullptr);
+
+/// Median of the L1 epsilons of the force-closure grasps (0 when none is force closure).
+double median_force_closure_epsilon(const std::vector<GraspRecord>& grasps);
+
+/// Median over objects of fc_percent(planner) / fc_percent(reference) among the rows with the
+/// given `views`; an object where the reference finds none counts as infinity when `planner` finds
+/// some and is left out when neither does. NaN when no object has both rows.
+double median_fc_ratio(const std::vector<TableRow>& rows, const std::string& planner,
+                       const std::string& reference, int views = 0);
 
 /// The table as Markdown (paper numbers side by side) and as CSV with a header line.
 std::string table_markdown(const std::vector<TableRow>& rows);

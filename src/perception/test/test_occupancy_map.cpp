@@ -136,6 +136,57 @@ TEST_F(OccupancyMapTest, PartialViewSeesLess) {
   EXPECT_LT(hi.x() - lo.x(), 0.02);  // only the +x face is seen from +x
 }
 
+TEST_F(OccupancyMapTest, UnseenCellsOfAScanAllAroundFillTheSolid) {
+  DepthScanOptions scan;
+  scan.octree_resolution = 0.005;
+  OccupancyMap scanned = simulate_depth_scan(test_box(), scan);
+  EXPECT_FALSE(scanned.is_occupied(Eigen::Vector3d(0.0, 0.0, 0.03)));  // the inside is never seen
+  EXPECT_GT(mark_unseen_occupied(&scanned), 0u);
+  EXPECT_TRUE(scanned.is_occupied(Eigen::Vector3d(0.0, 0.0, 0.03)));
+  scan.fill_interior = true;  // the mesh's own inside test
+  const OccupancyMap filled = simulate_depth_scan(test_box(), scan);
+  const double a = static_cast<double>(scanned.occupied_voxel_centers().size());
+  const double b = static_cast<double>(filled.occupied_voxel_centers().size());
+  EXPECT_NEAR(a / b, 1.0, 0.05) << a << " vs " << b;
+}
+
+TEST_F(OccupancyMapTest, UnseenCellsNeverFillSpaceTheViewsSawThrough) {
+  // A U: two walls 5 cm apart on a base plate. Rays that return from the plate or the inner walls
+  // cross the gap, so it is seen free (a ray that returns nothing carves nothing).
+  TriangleMesh u = box(Eigen::Vector3d(-0.0512, -0.0413, 0.0011), Eigen::Vector3d(0.0588, 0.0391, 0.0111));
+  for (const TriangleMesh& wall : {box(Eigen::Vector3d(-0.0512, -0.0413, 0.0111), Eigen::Vector3d(-0.0212, 0.0391, 0.0617)),
+                                   box(Eigen::Vector3d(0.0288, -0.0413, 0.0111), Eigen::Vector3d(0.0588, 0.0391, 0.0617))}) {
+    const int offset = static_cast<int>(u.vertices.size());
+    u.vertices.insert(u.vertices.end(), wall.vertices.begin(), wall.vertices.end());
+    for (auto f : wall.faces) u.faces.push_back({f[0] + offset, f[1] + offset, f[2] + offset});
+  }
+  DepthScanOptions scan;
+  scan.octree_resolution = 0.005;
+  OccupancyMap map = simulate_depth_scan(u, scan);
+  mark_unseen_occupied(&map);
+  EXPECT_FALSE(map.is_occupied(Eigen::Vector3d(0.0038, -0.0011, 0.0364)));  // middle of the gap
+  EXPECT_TRUE(map.is_occupied(Eigen::Vector3d(-0.0362, -0.0011, 0.0314)));  // inside the left slab
+  EXPECT_TRUE(map.is_occupied(Eigen::Vector3d(0.0438, -0.0011, 0.0314)));   // inside the right slab
+}
+
+TEST_F(OccupancyMapTest, UnseenCellsOfOneViewStayInsideTheBoxItSaw) {
+  DepthScanOptions scan;
+  scan.num_views = 1;  // from +x: only the +x face is seen
+  OccupancyMap map = simulate_depth_scan(test_box(), scan);
+  Eigen::Vector3d lo0, hi0, lo, hi;
+  ASSERT_TRUE(map.occupied_bbox(&lo0, &hi0));
+  mark_unseen_occupied(&map);
+  ASSERT_TRUE(map.occupied_bbox(&lo, &hi));
+  EXPECT_LT((lo - lo0).norm() + (hi - hi0).norm(), 1e-9);
+  EXPECT_FALSE(map.is_occupied(Eigen::Vector3d(0.0, 0.0, 0.03)));  // beyond what the view saw
+}
+
+TEST_F(OccupancyMapTest, MarkingUnseenCellsRefusesAnEmptyMap) {
+  EXPECT_THROW(mark_unseen_occupied(nullptr), std::invalid_argument);
+  OccupancyMap empty;
+  EXPECT_THROW(mark_unseen_occupied(&empty), std::invalid_argument);
+}
+
 TEST_F(OccupancyMapTest, NoiseIsSeeded) {
   DepthScanOptions scan;
   scan.num_views = 2;

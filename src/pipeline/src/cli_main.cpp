@@ -84,7 +84,12 @@ void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
                     "0.02 for salad_bowl, else 0.01)");
     app->add_option("--units", c->units, "File units: m, cm, mm or metres per unit")->capture_default_str();
     app->add_option("--up", o.up, "Support plane normal in the file: x|y|z|-x|-y|-z")->capture_default_str();
+    app->add_option("--views", o.depth_views,
+                    "Plan on a simulated depth scan from this many views (unseen cells solid) and evaluate "
+                    "the grasps on the model (0: plan on the model)")
+        ->capture_default_str();
   }
+  app->add_option("--scan-voxel", o.depth_voxel, "OcTree leaf size of the --views scans [m]")->capture_default_str();
   app->add_option("--hand", o.hand_urdf, "Hand URDF with companion file (default: ARMAR-III right hand)");
   app->add_flag("--left", o.left_hand, "Use the left hand (mirror image)");
   app->add_option("--friction", o.friction, "Coulomb friction coefficient mu (paper: 0.5)")->capture_default_str();
@@ -239,11 +244,20 @@ struct TableCommand {
   std::vector<std::string> objects;
   std::vector<std::string> planners{"medial", "surface-normal", "grid"};
   std::string out_dir = ".";
+  std::vector<int> views;
   bool quiet = false;
 
   void setup(CLI::App* app) {
     app->add_option("--objects", objects, "Objects: built-in names or mesh files (default: the eight paper objects)");
     app->add_option("--planners", planners, "Planners, one row each")->capture_default_str();
+    app->add_option("--views", views,
+                    "Partial views: per object and planner also one row per view count, planned on a simulated "
+                    "depth scan from that many views and evaluated on the model (e.g. 1,3,6)")
+        ->delimiter(',');
+    app->add_option("--top", cli.options.top,
+                    "Rank the K best force-closure grasps by robust quality and report their mean robust FC rate "
+                    "(0: none)")
+        ->capture_default_str();
     app->add_option("--out,-o", out_dir, "Directory for table.md and table.csv")->capture_default_str();
     add_paper_options(app, &cli, false);
     app->add_flag("--quiet,-q", quiet, "No progress on stderr");
@@ -255,6 +269,10 @@ struct TableCommand {
     mg::TableOptions options;
     options.plan = cli.options;
     options.objects = objects;
+    for (int v : views) {
+      if (v < 1 || v > 1000) return fail_usage("--views: view counts must be in [1, 1000], got " + std::to_string(v));
+    }
+    options.views = views;
     options.planners.clear();
     for (const std::string& p : planners) {
       mg::PlannerKind kind;

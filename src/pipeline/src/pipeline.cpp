@@ -104,6 +104,49 @@ bool is_octomap_path(const std::string& path) {
 
 using detail::Input;
 
+// The object as an occupancy map gives it: the map, and the boundary of its occupied voxels as
+// the mesh (collision and ray queries), in the map's frame.
+Status input_from_map(OccupancyMap&& map, const std::string& name, Input* in) {
+  if (map.occupied_leaf_count() == 0) return invalid("OctoMap '" + name + "' has no occupied voxel");
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  detail::voxel_boundary_soup(map.occupied_voxel_centers(), map.resolution(), &points, &polygons);
+  LoadOptions load;
+  load.place_on_support_plane = false;  // Samples of the map are in the file's frame.
+  in->report = MeshReport();
+  Status s = mesh_from_soup(points, polygons, load, name, &in->mesh, &in->report);
+  if (!s.ok()) return s;
+  in->map.emplace(std::move(map));
+  in->query = std::make_unique<MeshQuery>(in->mesh);
+  return Status();
+}
+
+// Partial views: replaces the loaded model by its completed simulated depth scan (the planners see
+// only the scan) and returns the model in `truth` for the evaluation.
+Status scan_stage(const PlanOptions& options, Input* in, TriangleMesh* truth, ObjectInfo* info) {
+  if (in->map) return invalid("--views: needs a mesh or a built-in object, '" + options.object + "' is an OctoMap");
+  DepthScanOptions scan;
+  scan.num_views = options.depth_views;
+  scan.octree_resolution = options.depth_voxel;
+  OccupancyMap map;
+  std::size_t points = 0;
+  try {
+    map = simulate_depth_scan(in->mesh, scan, &points);
+    if (map.occupied_leaf_count() == 0) return invalid("--views: no view of '" + options.object + "' saw the object");
+    mark_unseen_occupied(&map);
+  } catch (const std::invalid_argument& e) {
+    return invalid(std::string("--views: ") + e.what());
+  }
+  *truth = std::move(in->mesh);
+  Status s = input_from_map(std::move(map), options.object, in);
+  if (!s.ok()) return s;
+  std::ostringstream w;
+  w << "planned on a simulated depth scan from " << options.depth_views << " view(s) (" << points << " points, "
+    << options.depth_voxel << " m voxels, unseen cells inside the seen box solid); grasps evaluated on the model";
+  info->warnings.push_back(w.str());
+  return Status();
+}
+
 Status load_input(const PlanOptions& options, const detail::InlineObject* inline_object, Input* in, ObjectInfo* info) {
   namespace fs = std::filesystem;
   info->source = options.object;
@@ -125,15 +168,8 @@ Status load_input(const PlanOptions& options, const detail::InlineObject* inline
     Status s = inline_map ? OccupancyMap::from_blob(*inline_object->octomap, options.object, &map)
                           : OccupancyMap::load(options.object, &map);
     if (!s.ok()) return s;
-    if (map.occupied_leaf_count() == 0) return invalid("OctoMap '" + options.object + "' has no occupied voxel");
-    std::vector<Eigen::Vector3d> points;
-    std::vector<std::vector<std::size_t>> polygons;
-    detail::voxel_boundary_soup(map.occupied_voxel_centers(), map.resolution(), &points, &polygons);
-    LoadOptions load;
-    load.place_on_support_plane = false;  // Samples of the map are in the file's frame.
-    s = mesh_from_soup(points, polygons, load, options.object, &in->mesh, &in->report);
+    s = input_from_map(std::move(map), options.object, in);
     if (!s.ok()) return s;
-    in->map.emplace(std::move(map));
     info->name = fs::path(options.object).stem().string();
     info->warnings = in->report.warnings;
     info->warnings.push_back("OctoMap input: collision mesh is the boundary of the occupied voxels");
@@ -157,7 +193,7 @@ Status load_input(const PlanOptions& options, const detail::InlineObject* inline
     info->warnings = in->report.warnings;
     info->triangles = static_cast<std::int64_t>(in->mesh.triangle_count());
   }
-  in->query = std::make_unique<MeshQuery>(in->mesh);
+  if (!in->query) in->query = std::make_unique<MeshQuery>(in->mesh);
   return Status();
 }
 
@@ -197,6 +233,10 @@ void record_params(const PlanOptions& o, double rho, double baseline_spacing, co
                {"top", o.top},
                {"robust_samples", o.robust_samples},
                {"time_budget_s", o.time_budget_s}};
+  if (o.depth_views > 0) {
+    r->params["depth_views"] = o.depth_views;
+    r->params["depth_voxel"] = o.depth_voxel;
+  }
   r->param_lists = {{"d_back", d_back}};
   if (!handle_d_back.empty()) r->param_lists["handle_d_back"] = handle_d_back;
 }
@@ -457,6 +497,14 @@ Status plan_impl(const PlanOptions& options, PlanResult* r, const Context& ctx) 
     r->geometry.faces = in.mesh.faces;
     r->geometry.hand = detail::hand_geometry_record(hand);
   }
+  TriangleMesh truth;  // The model the grasps are evaluated on when planning on a scan.
+  if (options.depth_views > 0) {
+    ctx.emit("scan", 0, 1);
+    s = scan_stage(options, &in, &truth, &r->object);
+    if (!s.ok()) return s;
+    ctx.emit("scan", 1, 1);
+  }
+  const TriangleMesh& evaluation_mesh = options.depth_views > 0 ? truth : in.mesh;
   if (ctx.stop()) return ctx.stop_status("load");
 
   // Sampling (§II-A): every planner but the baseline, which casts its own rays.
@@ -467,6 +515,12 @@ Status plan_impl(const PlanOptions& options, PlanResult* r, const Context& ctx) 
   if (!s.ok()) return s;
   if (options.planner != PlannerKind::kSurfaceNormal) ctx.emit("sampling", 1, 1);
   detail::set_object_info(samples, &r->object);
+  if (options.depth_views > 0) {
+    // Epsilon's torque reference and the object record describe the model the grasps are tested on.
+    SurfaceSamples model;
+    set_object_properties(truth, &model);
+    detail::set_object_info(model, &r->object);
+  }
   r->counts.samples = static_cast<std::int64_t>(samples.size());
   r->timing_s.sampling = seconds_since(t0);
   if (options.record_geometry) {
@@ -528,7 +582,7 @@ Status plan_impl(const PlanOptions& options, PlanResult* r, const Context& ctx) 
   t0 = Clock::now();
   const int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::unique_ptr<detail::CandidateEvaluator> evaluator;
-  s = detail::make_evaluator(hand, in.mesh, r->object, options, jobs, &evaluator);
+  s = detail::make_evaluator(hand, evaluation_mesh, r->object, options, jobs, &evaluator);
   if (!s.ok()) return s;
   Status eval_error;
   const std::size_t evaluated = evaluate_all(set.candidates, *evaluator, jobs, ctx, &r->grasps, &eval_error);
@@ -590,6 +644,10 @@ Status validate_plan_options(const PlanOptions& o) {
   if (o.jobs < 0 || o.jobs > 1024) return invalid("--jobs: must be in [0, 1024], got " + std::to_string(o.jobs));
   if (o.top < 0) return invalid("--top: must not be negative, got " + std::to_string(o.top));
   if (o.robust_samples < 0 || o.robust_samples > 10000) return invalid("--robust-samples: must be in [0, 10000], got " + std::to_string(o.robust_samples));
+  if (o.depth_views < 0 || o.depth_views > 1000) return invalid("--views: must be in [0, 1000], got " + std::to_string(o.depth_views));
+  if (!(std::isfinite(o.depth_voxel) && o.depth_voxel >= 1e-4 && o.depth_voxel <= 0.1)) {
+    return invalid("--scan-voxel: must be in [0.0001, 0.1] m, got " + num(o.depth_voxel));
+  }
   if (!(std::isfinite(o.time_budget_s) && o.time_budget_s >= 0.0)) return invalid("--time-budget: must not be negative, got " + num(o.time_budget_s));
   return Status();
 }

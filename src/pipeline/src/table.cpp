@@ -2,9 +2,11 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "medial_grasp/pipeline/pipeline.hpp"
@@ -85,17 +87,56 @@ double time_to_first_force_closure(const std::vector<GraspRecord>& grasps, std::
   return -1.0;
 }
 
+double median_force_closure_epsilon(const std::vector<GraspRecord>& grasps) {
+  std::vector<double> eps;
+  for (const GraspRecord& g : grasps) {
+    if (g.force_closure) eps.push_back(g.epsilon);
+  }
+  if (eps.empty()) return 0.0;
+  std::sort(eps.begin(), eps.end());
+  const std::size_t n = eps.size();
+  return n % 2 == 1 ? eps[n / 2] : 0.5 * (eps[n / 2 - 1] + eps[n / 2]);
+}
+
+double median_fc_ratio(const std::vector<TableRow>& rows, const std::string& planner,
+                       const std::string& reference, int views) {
+  std::vector<double> ratios;
+  for (const TableRow& a : rows) {
+    if (a.planner != planner || a.views != views || a.status != "ok") continue;
+    for (const TableRow& b : rows) {
+      if (b.object != a.object || b.planner != reference || b.views != views || b.status != "ok") continue;
+      if (b.fc_percent > 0.0) {
+        ratios.push_back(a.fc_percent / b.fc_percent);
+      } else if (a.fc_percent > 0.0) {
+        ratios.push_back(std::numeric_limits<double>::infinity());
+      }
+      break;
+    }
+  }
+  if (ratios.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(ratios.begin(), ratios.end());
+  const std::size_t n = ratios.size();
+  return n % 2 == 1 ? ratios[n / 2] : 0.5 * (ratios[n / 2 - 1] + ratios[n / 2]);
+}
+
 Status run_table(const TableOptions& options, std::vector<TableRow>* rows,
                  const ProgressCallback& progress, const CancellationToken* cancel) {
   rows->clear();
   const std::vector<std::string> objects = options.objects.empty() ? paper_object_names() : options.objects;
+  std::vector<int> views{0};
+  for (int v : options.views) {
+    if (v <= 0) return Status(StatusCode::kInvalidInput, "table: view counts must be positive, got " + std::to_string(v));
+    views.push_back(v);
+  }
   Status first_failure;
   for (const std::string& object : objects) {
+    for (int view_count : views) {
     for (PlannerKind planner : options.planners) {
       if (cancel != nullptr && cancel->cancelled()) return Status(StatusCode::kCancelled, "table cancelled");
       PlanOptions plan_options = options.plan;
       plan_options.object = object;
       plan_options.planner = planner;
+      plan_options.depth_views = view_count;
       PlanResult result;
       const double cpu0 = process_cpu_seconds();
       const auto wall0 = std::chrono::steady_clock::now();
@@ -106,8 +147,16 @@ Status run_table(const TableOptions& options, std::vector<TableRow>* rows,
       row.cpu_seconds = process_cpu_seconds() - cpu0;
       row.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       row.status = status_code_name(status.code());
+      row.views = view_count;
       if (!status.ok() && first_failure.ok()) {
-        first_failure = Status(status.code(), object + " (" + row.planner + "): " + status.message());
+        first_failure = Status(status.code(), object + " (" + row.planner + (view_count > 0 ? ", " + std::to_string(view_count) + " views" : "") + "): " + status.message());
+      }
+      row.median_epsilon = median_force_closure_epsilon(result.grasps);
+      if (!result.top.empty()) {
+        double sum = 0.0;
+        for (std::int64_t id : result.top) sum += result.grasps[static_cast<std::size_t>(id)].robust->fc_rate;
+        row.robust_top_count = static_cast<std::int64_t>(result.top.size());
+        row.robust_top_fc = sum / static_cast<double>(result.top.size());
       }
       row.candidates = result.counts.evaluated;
       row.force_closure = result.counts.force_closure;
@@ -126,6 +175,7 @@ Status run_table(const TableOptions& options, std::vector<TableRow>* rows,
       }
       rows->push_back(row);
     }
+    }
   }
   return first_failure;
 }
@@ -134,7 +184,7 @@ const std::vector<std::string>& table_csv_columns() {
   static const std::vector<std::string> columns = {
       "object", "planner", "status", "candidates", "force_closure", "fc_percent", "paper_candidates",
       "paper_fc_percent", "fc_per_cpu_second", "cpu_seconds", "wall_seconds", "distinct_force_closure",
-      "time_to_10_fc_s"};
+      "time_to_10_fc_s", "median_epsilon", "robust_top_fc", "robust_top_count", "views"};
   return columns;
 }
 
@@ -148,7 +198,8 @@ std::string table_csv(const std::vector<TableRow>& rows) {
         << r.force_closure << ',' << fixed(r.fc_percent, 2) << ',' << or_dash(r.paper_candidates, 0) << ','
         << or_dash(r.paper_fc_percent, 1) << ',' << fixed(r.fc_per_cpu_second, 2) << ','
         << fixed(r.cpu_seconds, 3) << ',' << fixed(r.wall_seconds, 3) << ',' << r.distinct_force_closure << ','
-        << or_dash(r.time_to_10_fc_s, 4) << "\n";
+        << or_dash(r.time_to_10_fc_s, 4) << ',' << fixed(r.median_epsilon, 4) << ',' << or_dash(r.robust_top_fc, 3)
+        << ',' << r.robust_top_count << ',' << r.views << "\n";
   }
   return out.str();
 }
@@ -157,16 +208,61 @@ std::string table_markdown(const std::vector<TableRow>& rows) {
   std::ostringstream out;
   out << "# Table I reproduced\n\n"
       << "Candidates and force-closure (FC) percentage per planner, side by side with the paper's own\n"
-      << "numbers (Przybylski et al., Table I; `-` where the paper has none). FC/CPU-s counts every\n"
-      << "thread's CPU time of the whole plan; distinct FC merges hand poses closer than 1 cm and 10 deg;\n"
-      << "t(10 FC) is single-core evaluation time, in candidate order, to the 10th FC grasp.\n\n"
-      << "| object | planner | candidates | FC % | paper candidates | paper FC % | FC/CPU-s | distinct FC | t(10 FC) [s] | status |\n"
-      << "|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+      << "numbers (Przybylski et al., Table I; `-` where the paper has none). FC % is over every evaluated\n"
+      << "candidate (both d_back values); median eps is the median L1 epsilon of the FC grasps. FC/CPU-s\n"
+      << "counts every thread's CPU time of the whole plan; distinct FC merges hand poses closer than 1 cm\n"
+      << "and 10 deg; t(10 FC) is single-core evaluation time, in candidate order, to the 10th FC grasp;\n"
+      << "robust top FC is the mean robust FC rate of the best grasps by robust quality (their number in\n"
+      << "brackets; `-` when not asked for with --top).\n\n"
+      << "| object | planner | candidates | FC % | paper candidates | paper FC % | median eps | FC/CPU-s | distinct FC | "
+         "t(10 FC) [s] | robust top FC | status |\n"
+      << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  auto robust = [](const TableRow& r) {
+    return r.robust_top_fc < 0.0 ? std::string("-") : fixed(r.robust_top_fc, 2) + " (" + std::to_string(r.robust_top_count) + ")";
+  };
+  std::vector<int> views;
+  std::vector<std::string> planners;
   for (const TableRow& r : rows) {
+    if (std::find(views.begin(), views.end(), r.views) == views.end()) views.push_back(r.views);
+    if (std::find(planners.begin(), planners.end(), r.planner) == planners.end()) planners.push_back(r.planner);
+    if (r.views != 0) continue;
     out << "| " << r.object << " | " << r.planner << " | " << r.candidates << " | " << fixed(r.fc_percent, 1)
         << " | " << or_dash(r.paper_candidates, 0) << " | " << or_dash(r.paper_fc_percent, 1) << " | "
-        << fixed(r.fc_per_cpu_second, 1) << " | " << r.distinct_force_closure << " | "
-        << or_dash(r.time_to_10_fc_s, 3) << " | " << r.status << " |\n";
+        << fixed(r.median_epsilon, 3) << " | " << fixed(r.fc_per_cpu_second, 1) << " | " << r.distinct_force_closure
+        << " | " << or_dash(r.time_to_10_fc_s, 3) << " | " << robust(r) << " | " << r.status << " |\n";
+  }
+  std::sort(views.begin(), views.end());
+  if (views.size() > 1 || (views.size() == 1 && views[0] != 0)) {
+    out << "\n## Partial views\n\n"
+        << "Planned on a simulated depth scan from n views (unseen cells inside the box the views saw are\n"
+        << "solid), evaluated on the model; `model` is the row planned on the model itself.\n\n"
+        << "| object | planner | views | candidates | FC % | FC % on the model | median eps | distinct FC | robust top FC | status |\n"
+        << "|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+    for (const TableRow& r : rows) {
+      if (r.views == 0) continue;
+      std::string model = "-";
+      for (const TableRow& m : rows) {
+        if (m.views == 0 && m.object == r.object && m.planner == r.planner) model = fixed(m.fc_percent, 1);
+      }
+      out << "| " << r.object << " | " << r.planner << " | " << r.views << " | " << r.candidates << " | "
+          << fixed(r.fc_percent, 1) << " | " << model << " | " << fixed(r.median_epsilon, 3) << " | "
+          << r.distinct_force_closure << " | " << robust(r) << " | " << r.status << " |\n";
+    }
+  }
+  const std::string baseline = planner_kind_name(PlannerKind::kSurfaceNormal);
+  bool header = false;
+  for (int v : views) {
+    for (const std::string& p : planners) {
+      if (p == baseline) continue;
+      const double ratio = median_fc_ratio(rows, p, baseline, v);
+      if (std::isnan(ratio)) continue;
+      if (!header) {
+        out << "\n## FC % against the baseline\n\nMedian over objects of FC %(planner) / FC %(" << baseline << "):\n\n";
+        header = true;
+      }
+      out << "- " << p << (v == 0 ? std::string(", on the model") : ", " + std::to_string(v) + " views") << ": "
+          << (std::isinf(ratio) ? std::string("inf") : fixed(ratio, 2)) << "\n";
+    }
   }
   return out.str();
 }

@@ -148,4 +148,51 @@ TEST(Pipeline, PlansOnAnOctoMap) {
   fs::remove_all(dir);
 }
 
+TEST(Pipeline, PlansOnADepthScanAndEvaluatesOnTheModel) {
+  mg::PlanOptions o;
+  o.object = "salt_can";
+  o.resolution = mg::full_or_sanitized(0.02, 0.03);
+  mg::PlanResult on_model, on_scan;
+  ASSERT_TRUE(mg::plan(o, &on_model).ok());
+  o.depth_views = 6;
+  std::vector<std::string> stages;
+  const mg::Status s = mg::plan(o, &on_scan, [&](const mg::ProgressEvent& e) {
+    if (stages.empty() || stages.back() != e.stage) stages.push_back(e.stage);
+  });
+  ASSERT_TRUE(s.ok()) << s.message();
+  ASSERT_GE(stages.size(), 2u);
+  EXPECT_EQ(stages[1], "scan");
+  bool warned = false;
+  for (const auto& w : on_scan.object.warnings) warned = warned || w.find("depth scan from 6 view") != std::string::npos;
+  EXPECT_TRUE(warned);
+  EXPECT_EQ(on_scan.params.at("depth_views"), 6.0);
+  // The planner saw voxels; the grasps were tested on the model (its triangles, mass and radius).
+  EXPECT_NE(on_scan.counts.samples, on_model.counts.samples);
+  EXPECT_EQ(on_scan.object.triangles, on_model.object.triangles);
+  EXPECT_NEAR(on_scan.object.max_radius, on_model.object.max_radius, 1e-12);
+  EXPECT_LT((on_scan.object.center_of_mass - on_model.object.center_of_mass).norm(), 1e-12);
+  EXPECT_GT(on_scan.counts.evaluated, 0);
+  EXPECT_GT(on_scan.counts.force_closure, 0);
+}
+
+TEST(Pipeline, DepthViewsOfAnOctoMapAreRefused) {
+  const fs::path dir = fs::temp_directory_path() / ("mg_pipeline_views_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  mg::DepthScanOptions scan;
+  scan.num_views = 2;
+  const std::string path = (dir / "box.bt").string();
+  ASSERT_TRUE(mg::simulate_depth_scan(mg::paper_object("prismatic_box").mesh, scan).save(path).ok());
+  mg::PlanOptions o;
+  o.object = path;
+  o.depth_views = 3;
+  mg::PlanResult r;
+  const mg::Status s = mg::plan(o, &r);
+  EXPECT_EQ(s.code(), mg::StatusCode::kInvalidInput);
+  EXPECT_NE(s.message().find("--views"), std::string::npos) << s.message();
+  o.object = "prismatic_box";
+  o.depth_voxel = 0.0;
+  EXPECT_EQ(mg::plan(o, &r).code(), mg::StatusCode::kInvalidInput);
+  fs::remove_all(dir);
+}
+
 }  // namespace
