@@ -21,6 +21,8 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 constexpr double kTerminationTolerance = 1e-12;
 constexpr double kVisibilityTolerance = 1e-13;
 constexpr double kDegenerateTolerance = 1e-12;
+// Relative joggle of the retries after a numerical failure (expanding_polytope_epsilon_l1).
+constexpr double kJoggle = 1e-9;
 // Vertex indices are packed 12 bits each into 64-bit ridge keys.
 constexpr int kMaxVertices = 4095;
 
@@ -270,9 +272,9 @@ int affine_rank(const WrenchMatrix& points, double relative_tolerance) {
   return rank;
 }
 
-EpaResult expanding_polytope_epsilon_l1(const WrenchMatrix& wrenches) {
-  const double scale = wrenches.cols() > 0 ? wrenches.colwise().norm().maxCoeff() : 0.0;
-  if (!(scale > 0.0)) return {};
+namespace {
+
+EpaResult epa_l1(const WrenchMatrix& wrenches, double scale) {
   std::vector<std::pair<Vector6d, std::uint64_t>> candidates;
   candidates.reserve(static_cast<std::size_t>(wrenches.cols()));
   for (Eigen::Index i = 0; i < wrenches.cols(); ++i) {
@@ -281,6 +283,32 @@ EpaResult expanding_polytope_epsilon_l1(const WrenchMatrix& wrenches) {
   const L1Oracle oracle{wrenches};
   Epa<L1Oracle> epa(oracle, scale);
   return epa.run(candidates);
+}
+
+}  // namespace
+
+EpaResult expanding_polytope_epsilon_l1(const WrenchMatrix& wrenches) {
+  const double scale = wrenches.cols() > 0 ? wrenches.colwise().norm().maxCoeff() : 0.0;
+  if (!(scale > 0.0)) return {};
+  EpaResult result = epa_l1(wrenches, scale);
+  // Wrench sets of contact patches hold many nearly coplanar points (pads flush with a face), which
+  // can break the horizon. As qhull's QJ does, retry with the points joggled: each coordinate moved
+  // by at most kJoggle * scale (a deterministic pseudo-random pattern), which moves every facet, and
+  // so epsilon, by at most sqrt(6) * kJoggle * scale.
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  for (double joggle : {kJoggle, 10.0 * kJoggle}) {
+    if (result.outcome != EpaOutcome::kFailed) break;
+    WrenchMatrix moved = wrenches;
+    for (Eigen::Index i = 0; i < moved.size(); ++i) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      const double unit = static_cast<double>(state >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+      moved.data()[i] += joggle * scale * unit;
+    }
+    const int joggles = result.joggles + 1;
+    result = epa_l1(moved, scale);
+    result.joggles = joggles;
+  }
+  return result;
 }
 
 EpaResult expanding_polytope_epsilon_linf(const std::vector<WrenchMatrix>& per_contact) {

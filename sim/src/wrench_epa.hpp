@@ -26,6 +26,8 @@ struct EpaResult {
   int iterations = 0;
   /// Facets of the final polytope.
   int facets = 0;
+  /// Retries with joggled points it took (0: the points as given; L1 only).
+  int joggles = 0;
 };
 
 /// Affine rank of the columns of `points` (SVD of the centred matrix, relative tolerance

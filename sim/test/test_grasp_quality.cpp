@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../src/wrench_epa.hpp"
 #include "medial_grasp/sim/grasp_quality.hpp"
 
 namespace medial_grasp {
@@ -133,6 +134,32 @@ TEST(GraspQuality, CubeFaceCentresAtAnyScale) {
     expect_epsilon(c, Eigen::Vector3d::Zero(), s * std::sqrt(3.0), 0.235702,
                    "cube faces, scale " + std::to_string(s));
   }
+}
+
+// Fingertip patches on the prismatic box (a baseline grasp of Table I): the link contacts lie on
+// two faces, their wrenches nearly coplanar, and the expanding polytope's horizon broke on the
+// points as given. The joggled retry must give qhull's epsilon without falling back to it.
+TEST(GraspQuality, PatchContactsNeedOneJoggleAndMatchQhull) {
+  const Eigen::Vector3d com(2.7161922838568952e-18, -0.0070725407975729144, 0.12249999999999966);
+  const double r_max = 0.12572423526644896;
+  const std::vector<Contact> contacts = {
+      make_contact({-0.024499999999999997, -0.021217622392718741, 4.3368086899420177e-19},
+                   {0.96920242764734021, 0.24626541422315526, 0}),
+      make_contact({0.00088199999999999997, 0.019689953580443002, 0.013200000000000003},
+                   {-0.86602540378444082, -0.49999999999999628, -1.1564823173179368e-14}),
+      make_contact({0.010972005383792517, 0.0022135516070708504, 0.026000000000000023},
+                   {-0.86602540378443826, -0.50000000000000078, 0}),
+      make_contact({0.010972005383792519, 0.0022135516070708504, 0.0060000000000000209},
+                   {-0.86602540378443538, -0.50000000000000577, 0})};
+  const QualityOptions o = l1_only();
+  const auto w = contact_wrenches(contacts, com, r_max, o);
+  const detail::EpaResult epa = detail::expanding_polytope_epsilon_l1(w);
+  EXPECT_EQ(epa.joggles, 1);
+  EXPECT_NE(epa.outcome, detail::EpaOutcome::kFailed);
+  const GraspQuality fast = evaluate_grasp_quality(contacts, com, r_max, o);
+  const GraspQuality ref = evaluate_grasp_quality_qhull(contacts, com, r_max, o);
+  EXPECT_NEAR(fast.epsilon, ref.epsilon, 1e-8);
+  EXPECT_EQ(fast.force_closure, ref.force_closure);
 }
 
 TEST(GraspQuality, ProjectEpsilonCases) {
