@@ -260,7 +260,7 @@ std::string table_markdown(const std::vector<TableRow>& rows) {
         out << "\n## FC % against the baseline\n\nMedian over objects of FC %(planner) / FC %(" << baseline << "):\n\n";
         header = true;
       }
-      out << "- " << p << (v == 0 ? std::string(", on the model") : ", " + std::to_string(v) + " views") << ": "
+      out << "- " << p << (v == 0 ? std::string(", on the model") : ", " + std::to_string(v) + (v == 1 ? " view" : " views")) << ": "
           << (std::isinf(ratio) ? std::string("inf") : fixed(ratio, 2)) << "\n";
     }
   }
