@@ -41,7 +41,7 @@ TEST_F(CliErrors, HelpOnEverySubcommand) {
   for (const char* option : {"--planner", "--hand", "--left", "--resolution", "--friction", "--units", "--up",
                              "--jobs", "--top", "--out", "--image", "--seed", "--quiet", "--k1", "--k2", "--k3",
                              "--d-thresh", "--d-cut", "--slice-spacing", "--d-back", "--rolls", "--time-budget",
-                             "--geometry"}) {
+                             "--geometry", "--views", "--scan-voxel"}) {
     EXPECT_NE(plan.out.find(option), std::string::npos) << option;
   }
   EXPECT_NE(plan.out.find("0.5"), std::string::npos) << "friction default shown";
@@ -81,6 +81,9 @@ TEST_F(CliErrors, BadValues) {
   expect_usage_error("scan salt_can --views 0 --out map.bt", "--views");
   expect_usage_error("scan salt_can --out map.txt", "--out");
   expect_usage_error("table --objects nothing_here --out .", "nothing_here");
+  expect_usage_error("plan salt_can --out out.json --views=-1", "--views");
+  expect_usage_error("plan salt_can --out out.json --views 2 --scan-voxel 0", "--scan-voxel");
+  expect_usage_error("table --objects salt_can --views 0 --out .", "--views");
   expect_usage_error("frobnicate", "frobnicate");
 }
 
