@@ -141,7 +141,8 @@ TEST_F(CliPlan, TableOnTwoObjects) {
   std::getline(csv, header);
   EXPECT_EQ(header,
             "object,planner,status,candidates,force_closure,fc_percent,paper_candidates,paper_fc_percent,"
-            "fc_per_cpu_second,cpu_seconds,wall_seconds,distinct_force_closure,time_to_10_fc_s");
+            "fc_per_cpu_second,cpu_seconds,wall_seconds,distinct_force_closure,time_to_10_fc_s,median_epsilon,"
+            "robust_top_fc,robust_top_count,views");
   std::vector<std::string> lines;
   for (std::string line; std::getline(csv, line);) lines.push_back(line);
   ASSERT_EQ(lines.size(), 4u);
@@ -153,7 +154,7 @@ TEST_F(CliPlan, TableOnTwoObjects) {
   EXPECT_NE(lines[2].find(",1428,59.5,"), std::string::npos) << lines[2];
   EXPECT_EQ(lines[3].rfind("cup,surface-normal,", 0), 0u) << lines[3];
   for (const std::string& line : lines) {
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 12) << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 16) << line;
     EXPECT_TRUE(line.find(",ok,") != std::string::npos || line.find(",timeout,") != std::string::npos) << line;
   }
   const std::string md = test_support::read_text(out / "table.md");

@@ -26,9 +26,10 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 constexpr double kBudgetS = 6.0;       // salt can
-// Big cube: a failing candidate with many contacts takes up to 1.45 s (measured, loaded machine:
-// contact patches make the epsilon hull costly), and a candidate's evaluation is not interrupted.
-constexpr double kCubeBudgetS = 20.0;
+// Big cube: about 92 000 failing candidates, several times what fits in the budget (all 24 576 of
+// a 4 cm ray grid took 12.4 s on 2 cores once the epsilon no longer fell back to qhull). A
+// candidate's evaluation is not interrupted; the slowest took 1.45 s with those fallbacks.
+constexpr double kCubeBudgetS = 10.0;
 constexpr double kAllowedOvershoot = 0.10;  // The "budget + 10 %".
 
 // A plan with `options`, timed from the call to its return [s].
@@ -139,7 +140,7 @@ TEST(TimeBudget, ReturnsWithinBudgetWhenEveryCandidateFails) {
   mg::PlanOptions o;
   o.object = cube.string();
   o.planner = mg::PlannerKind::kSurfaceNormal;
-  o.baseline_spacing = 0.04;
+  o.baseline_spacing = 0.02;
   o.jobs = 2;
   o.time_budget_s = kCubeBudgetS;
   mg::PlanResult r;
