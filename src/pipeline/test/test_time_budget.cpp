@@ -26,7 +26,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 constexpr double kBudgetS = 6.0;       // salt can
-// Big cube: about 92 000 failing candidates, several times what fits in the budget (all 24 576 of
+// Big cube: 86 400 failing candidates, more than twice what fits in the budget (all 24 576 of
 // a 4 cm ray grid took 12.4 s on 2 cores once the epsilon no longer fell back to qhull). A
 // candidate's evaluation is not interrupted; the slowest took 1.45 s with those fallbacks.
 constexpr double kCubeBudgetS = 10.0;
