@@ -36,9 +36,21 @@ struct GraspObject::Impl {
   std::vector<Eigen::Vector3d> face_centers;
   std::vector<double> face_radii;
   double max_face_radius = 0.0;
-  // Faces sorted by the x of their centre (a slab search for gather_triangles).
-  std::vector<int> faces_by_x;
-  std::vector<double> sorted_x;
+  // Uniform grid of the face centres (gather_triangles): cell (i, j, k) holds the faces
+  // cell_faces[cell_start[c] .. cell_start[c + 1]), c = i + dims.x() * (j + dims.y() * k).
+  Eigen::Vector3d grid_origin = Eigen::Vector3d::Zero();
+  double cell_size = 1.0;
+  Eigen::Vector3i dims = Eigen::Vector3i::Ones();
+  std::vector<int> cell_start;
+  std::vector<int> cell_faces;
+  Eigen::Vector3i cell_of(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d u = (p - grid_origin) / cell_size;
+    Eigen::Vector3i c;
+    for (int a = 0; a < 3; ++a) {
+      c[a] = static_cast<int>(std::clamp(std::floor(u[a]), 0.0, static_cast<double>(dims[a] - 1)));
+    }
+    return c;
+  }
   std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> bvh;
 };
 
@@ -86,15 +98,32 @@ GraspObject::GraspObject(const TriangleMesh& mesh, const Eigen::Vector3d& center
     impl_->face_radii.push_back(std::max({(a - center).norm(), (b - center).norm(), (d - center).norm()}));
   }
   for (double r : impl_->face_radii) impl_->max_face_radius = std::max(impl_->max_face_radius, r);
-  impl_->faces_by_x.resize(mesh.faces.size());
-  for (std::size_t f = 0; f < mesh.faces.size(); ++f) impl_->faces_by_x[f] = static_cast<int>(f);
-  std::sort(impl_->faces_by_x.begin(), impl_->faces_by_x.end(), [&](int a, int b) {
-    const double xa = impl_->face_centers[static_cast<std::size_t>(a)].x();
-    const double xb = impl_->face_centers[static_cast<std::size_t>(b)].x();
-    return xa < xb || (xa == xb && a < b);
-  });
-  impl_->sorted_x.reserve(mesh.faces.size());
-  for (int f : impl_->faces_by_x) impl_->sorted_x.push_back(impl_->face_centers[static_cast<std::size_t>(f)].x());
+  // About two faces per cell, at most 128 cells along an axis.
+  {
+    Impl& o = *impl_;
+    const Eigen::Vector3d extent = (hi - lo).cwiseMax(1e-9);
+    const double per_cell = extent.prod() / std::max<double>(1.0, 0.5 * static_cast<double>(mesh.faces.size()));
+    o.cell_size = std::max({std::cbrt(per_cell), extent.maxCoeff() / 128.0, 1e-6});
+    o.grid_origin = lo;
+    for (int a = 0; a < 3; ++a) {
+      o.dims[a] = std::clamp(static_cast<int>(std::ceil(extent[a] / o.cell_size)), 1, 128);
+    }
+    const std::size_t cells = static_cast<std::size_t>(o.dims.x()) * static_cast<std::size_t>(o.dims.y()) *
+                              static_cast<std::size_t>(o.dims.z());
+    std::vector<int> cell(mesh.faces.size());
+    o.cell_start.assign(cells + 1, 0);
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+      const Eigen::Vector3i c = o.cell_of(o.face_centers[f]);
+      cell[f] = c.x() + o.dims.x() * (c.y() + o.dims.y() * c.z());
+      ++o.cell_start[static_cast<std::size_t>(cell[f]) + 1];
+    }
+    for (std::size_t c = 0; c < cells; ++c) o.cell_start[c + 1] += o.cell_start[c];
+    o.cell_faces.resize(mesh.faces.size());
+    std::vector<int> fill(o.cell_start.begin(), o.cell_start.end() - 1);
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+      o.cell_faces[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell[f])]++)] = static_cast<int>(f);
+    }
+  }
   impl_->name = std::move(name);
   impl_->mesh = mesh;
   impl_->center_of_mass = center_of_mass;
@@ -319,21 +348,28 @@ void HandCollision::gather_triangles(int link, const Eigen::Isometry3d& X_OL, do
     const Eigen::Matrix3d R_SO = X_OS.linear().transpose();
     to_shape.emplace_back(R_SO, -(R_SO * X_OS.translation()));
   }
-  // Only faces whose centre lies in the slab |x - c.x| <= radius + link radius + largest face radius.
-  const double slab = radius + shapes.radius + object.max_face_radius;
-  const auto first = std::lower_bound(object.sorted_x.begin(), object.sorted_x.end(), c.x() - slab);
-  const auto last = std::upper_bound(first, object.sorted_x.end(), c.x() + slab);
-  for (auto it = first; it != last; ++it) {
-    const auto f = static_cast<std::size_t>(object.faces_by_x[static_cast<std::size_t>(it - object.sorted_x.begin())]);
-    const double reach = radius + shapes.radius + object.face_radii[f];
-    if ((object.face_centers[f] - c).squaredNorm() > reach * reach) continue;
-    // Within `radius` of some shape's box (a superset of the triangles within `radius` of the link).
-    for (std::size_t k = 0; k < to_shape.size(); ++k) {
-      const Eigen::Vector3d p = to_shape[k].first * object.face_centers[f] + to_shape[k].second;
-      const Eigen::Vector3d& h = shapes.shapes[k].half;
-      if ((p - p.cwiseMax(-h).cwiseMin(h)).norm() - object.face_radii[f] <= radius) {
-        out->faces.push_back(static_cast<int>(f));
-        break;
+  // Only faces whose centre lies in a grid cell within radius + link radius + largest face radius.
+  const double reach_max = radius + shapes.radius + object.max_face_radius;
+  const Eigen::Vector3i lo = object.cell_of(c - Eigen::Vector3d::Constant(reach_max));
+  const Eigen::Vector3i hi = object.cell_of(c + Eigen::Vector3d::Constant(reach_max));
+  for (int k = lo.z(); k <= hi.z(); ++k) {
+    for (int j = lo.y(); j <= hi.y(); ++j) {
+      const int row = object.dims.x() * (j + object.dims.y() * k);
+      const auto begin = static_cast<std::size_t>(object.cell_start[static_cast<std::size_t>(row + lo.x())]);
+      const auto end = static_cast<std::size_t>(object.cell_start[static_cast<std::size_t>(row + hi.x()) + 1]);
+      for (std::size_t i = begin; i < end; ++i) {
+        const auto f = static_cast<std::size_t>(object.cell_faces[i]);
+        const double reach = radius + shapes.radius + object.face_radii[f];
+        if ((object.face_centers[f] - c).squaredNorm() > reach * reach) continue;
+        // Within `radius` of some shape's box (a superset of the triangles within `radius` of the link).
+        for (std::size_t s = 0; s < to_shape.size(); ++s) {
+          const Eigen::Vector3d p = to_shape[s].first * object.face_centers[f] + to_shape[s].second;
+          const Eigen::Vector3d& h = shapes.shapes[s].half;
+          if ((p - p.cwiseMax(-h).cwiseMin(h)).norm() - object.face_radii[f] <= radius) {
+            out->faces.push_back(static_cast<int>(f));
+            break;
+          }
+        }
       }
     }
   }
@@ -377,9 +413,13 @@ LinkProximity HandCollision::link_triangles(int link, const Eigen::Isometry3d& X
       lb = std::max(lb, std::abs(n.dot(a)) - n.cwiseAbs().dot(h));  // box centre is the origin
       if (lb < best) order.emplace_back(lb, f);
     }
-    std::sort(order.begin(), order.end());
+    // Nearest bound first; a min-heap, since the first few exact distances usually end the search.
+    const auto later = [](const std::pair<double, int>& a, const std::pair<double, int>& b) { return b < a; };
+    std::make_heap(order.begin(), order.end(), later);
     const fcl::Transform3d X(X_OS);
-    for (const auto& [lb, f] : order) {
+    for (auto end = order.end(); end != order.begin(); --end) {
+      std::pop_heap(order.begin(), end, later);
+      const auto [lb, f] = *(end - 1);
       if (lb + 1e-9 >= best) break;  // within GJK's own tolerance (1e-7) of the best
       const auto& t = object.mesh.faces[static_cast<std::size_t>(f)];
       double d = 0.0;

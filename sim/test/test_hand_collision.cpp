@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -63,6 +64,42 @@ TEST_F(HandCollisionTest, LocalTrianglesMatchTreeSearchNearACylinder) {
   }
   EXPECT_GT(compared, 100);
   EXPECT_GT(beyond, 10);
+}
+
+// The gathered list holds every triangle within its radius of the link, wherever the link is: on a
+// flat sphere cap (a grid one cell thick), beside it, and far outside the grid's box (clamped cells).
+TEST_F(HandCollisionTest, GatheredListHoldsEveryTriangleWithinItsRadius) {
+  TriangleMesh mesh = test::sphere_mesh(0.06, Eigen::Vector3d::Zero(), 12, 24);
+  for (auto& v : mesh.vertices) v.z() *= 0.1;  // 12 cm x 12 cm x 1.2 cm
+  GraspObject object(mesh, Eigen::Vector3d::Zero(), 0.06, "lens");
+  HandCollision collision(hand_, object);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double radius = 0.015;
+  int inside = 0;
+  for (int link = 0; link < static_cast<int>(hand_.links().size()); ++link) {
+    if (!collision.has_shapes(link)) continue;
+    for (int k = 0; k < 12; ++k) {
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.linear() = Eigen::Quaterniond(Eigen::Vector4d(unit(rng), unit(rng), unit(rng), unit(rng)).normalized())
+                       .toRotationMatrix();
+      const double spread = k < 10 ? 0.08 : 0.5;
+      X.translation() = spread * Eigen::Vector3d(unit(rng), unit(rng), 0.3 * unit(rng)) -
+                        X.linear() * collision.sphere_center_L(link);
+      LocalTriangles local;
+      collision.gather_triangles(link, X, radius, &local);
+      std::vector<char> listed(mesh.faces.size(), 0);
+      for (int f : local.faces) listed[static_cast<std::size_t>(f)] = 1;
+      for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+        const LinkProximity p = collision.link_triangles(link, X, {f}, 1.0);
+        if (p.distance > radius) continue;
+        ++inside;
+        EXPECT_TRUE(listed[static_cast<std::size_t>(f)]) << "link " << link << " pose " << k << " face " << f
+                                                          << " at " << p.distance;
+      }
+    }
+  }
+  EXPECT_GT(inside, 200);
 }
 
 // A list gathered with a small radius misses far triangles: the query reports only what it has
