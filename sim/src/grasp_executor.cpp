@@ -461,6 +461,7 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
     }
     std::vector<double> dist_obj(model->links().size(), kInf), dist_static(model->links().size(), kInf),
         dist_moving(model->links().size(), kInf);
+    std::vector<char> provisional(model->links().size(), 0);
     std::vector<char> finger_moving(fingers.size(), 0);
     local.assign(model->links().size(), LocalTriangles{});
     use_local = true;
@@ -485,8 +486,11 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
         for (int link : fingers[f].links) {
           const auto li = static_cast<std::size_t>(link);
           // A distance of at least max_finger_step + gap neither limits the step nor stops a joint.
+          // A link that cannot touch (bound above the band) is queried only if it limits the step
+          // (below); until then its bound stands in for its distance.
           const double lb = lower_bound(link, X[li]);
-          dist_obj[li] = lb >= skip_distance ? lb : query(link, X[li], cutoff).distance;
+          provisional[li] = lb > band && lb < skip_distance;
+          dist_obj[li] = lb > band ? lb : query(link, X[li], cutoff).distance;
           dist_static[li] = kInf;
           dist_moving[li] = kInf;
           for (int b : obstacles[li]) {
@@ -538,18 +542,37 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
         }
         if (radius <= 0.0) continue;
         double step = kInf;
-        for (int link : finger.links) {
-          const auto li = static_cast<std::size_t>(link);
-          double r = 0.0;
-          for (std::size_t k = 0; k < finger.joints.size(); ++k) {
-            if (!active[f][k]) continue;
-            const auto& moved = finger.joints[k].moved;
-            for (std::size_t m = 0; m < moved.size(); ++m) {
-              if (moved[m] == link) r += finger.joints[k].moved_radius[m];
+        // The step limited by the exact distances: a provisional (bound) distance that would limit
+        // it is replaced by the exact one and the step recomputed; exact >= bound, so the result
+        // equals the step from exact distances for every link.
+        for (;;) {
+          step = kInf;
+          std::size_t limiting = static_cast<std::size_t>(-1);
+          for (int link : finger.links) {
+            const auto li = static_cast<std::size_t>(link);
+            double r = 0.0;
+            for (std::size_t k = 0; k < finger.joints.size(); ++k) {
+              if (!active[f][k]) continue;
+              const auto& moved = finger.joints[k].moved;
+              for (std::size_t m = 0; m < moved.size(); ++m) {
+                if (moved[m] == link) r += finger.joints[k].moved_radius[m];
+              }
+            }
+            if (r <= 0.0) continue;
+            const double by_object = (dist_obj[li] - gap) / r;
+            const double by_links = std::min(dist_static[li] - gap, 0.5 * (dist_moving[li] - gap)) / r;
+            if (by_links <= step && by_links <= by_object) {
+              step = by_links;
+              limiting = static_cast<std::size_t>(-1);
+            }
+            if (by_object < step) {
+              step = by_object;
+              limiting = provisional[li] ? li : static_cast<std::size_t>(-1);
             }
           }
-          if (r <= 0.0) continue;
-          step = std::min(step, std::min({dist_obj[li] - gap, dist_static[li] - gap, 0.5 * (dist_moving[li] - gap)}) / r);
+          if (limiting == static_cast<std::size_t>(-1)) break;
+          dist_obj[limiting] = query(static_cast<int>(limiting), X[limiting], cutoff).distance;
+          provisional[limiting] = 0;
         }
         step = std::min(std::max(step, floor[f] / radius), options.max_finger_step / radius);
         q_prev[f] = q;
