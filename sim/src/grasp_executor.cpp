@@ -87,6 +87,8 @@ struct GraspExecutor::Impl {
   // tree search; rebuilt when the link has moved too far for the list to be complete).
   std::vector<LocalTriangles> local;
   bool use_local = false;
+  // Approach: links whose coarse bound is below this use local lists too [m].
+  static constexpr double kApproachListReach = 0.02;
 
   Impl(const HandModel& m, const GraspObject& o, ExecutorOptions opt)
       : model(&m), object(&o), options(std::move(opt)), kinematics(m), collision(m, o) {}
@@ -214,7 +216,16 @@ double GraspExecutor::Impl::lower_bound(int link, const Eigen::Isometry3d& X_OL)
 LinkProximity GraspExecutor::Impl::query(int link, const Eigen::Isometry3d& X_OL, double cutoff) {
   LinkBound& b = bounds[static_cast<std::size_t>(link)];
   const double upper = b.has_points ? (X_OL * b.p_link_L - b.p_object_O).norm() : kInf;
-  LinkProximity p = use_local ? local_query(link, X_OL, cutoff) : collision.link_object(link, X_OL, cutoff, upper);
+  LinkProximity p;
+  if (use_local) {
+    p = local_query(link, X_OL, cutoff);
+  } else if (collision.coarse_bound(link, X_OL) < kApproachListReach) {
+    // Approach, a link near the object: a short list, exact up to kApproachListReach (a larger
+    // distance is reported as that lower bound, a safe step).
+    p = local_query(link, X_OL, std::min(cutoff, kApproachListReach));
+  } else {
+    p = collision.link_object(link, X_OL, cutoff, upper);
+  }
   b.valid = std::isfinite(p.distance);
   b.distance = p.distance;
   b.X_OL = X_OL;
@@ -371,6 +382,7 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
                      cache.target_O == candidate.target_O && cache.roll == candidate.roll &&
                      cache.preshape == preshape;
   bounds.assign(model->links().size(), LinkBound{});
+  local.assign(model->links().size(), LocalTriangles{});
   if (reuse) {
     t = cache.t;
     contact = cache.contact;
