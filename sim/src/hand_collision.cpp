@@ -413,18 +413,12 @@ LinkProximity HandCollision::link_triangles(int link, const Eigen::Isometry3d& X
       lb = std::max(lb, std::abs(n.dot(a)) - n.cwiseAbs().dot(h));  // box centre is the origin
       if (lb < best) order.emplace_back(lb, f);
     }
-    // Nearest bound first; a min-heap, since the first few exact distances usually end the search.
-    const auto later = [](const std::pair<double, int>& a, const std::pair<double, int>& b) { return b < a; };
-    std::make_heap(order.begin(), order.end(), later);
     const fcl::Transform3d X(X_OS);
-    for (auto end = order.end(); end != order.begin(); --end) {
-      std::pop_heap(order.begin(), end, later);
-      const auto [lb, f] = *(end - 1);
-      if (lb + 1e-9 >= best) break;  // within GJK's own tolerance (1e-7) of the best
+    const fcl::CollisionGeometryd* g = shape.geometry.get();
+    auto exact = [&](int f) {
       const auto& t = object.mesh.faces[static_cast<std::size_t>(f)];
       double d = 0.0;
       fcl::Vector3d p_shape, p_tri;
-      const fcl::CollisionGeometryd* g = shape.geometry.get();
       const Eigen::Vector3d& v0 = vertices[static_cast<std::size_t>(t[0])];
       const Eigen::Vector3d& v1 = vertices[static_cast<std::size_t>(t[1])];
       const Eigen::Vector3d& v2 = vertices[static_cast<std::size_t>(t[2])];
@@ -447,8 +441,27 @@ LinkProximity HandCollision::link_triangles(int link, const Eigen::Isometry3d& X
         out.p_link_O = p_shape;
         out.p_object_O = p_tri;
         out.face = f;
-        if (best <= 0.0) break;
       }
+    };
+    // Nearest bound first. The first exact distance usually ends the search, so it is taken before
+    // the rest are ordered; only bounds below it (within GJK's own tolerance, 1e-7) go on a heap.
+    if (order.empty()) continue;
+    const auto nearest = std::min_element(order.begin(), order.end());
+    if (nearest->first + 1e-9 < best) exact(nearest->second);
+    if (best <= 0.0) break;
+    *nearest = order.back();
+    order.pop_back();
+    order.erase(std::remove_if(order.begin(), order.end(),
+                               [&](const std::pair<double, int>& e) { return e.first + 1e-9 >= best; }),
+                order.end());
+    const auto later = [](const std::pair<double, int>& a, const std::pair<double, int>& b) { return b < a; };
+    std::make_heap(order.begin(), order.end(), later);
+    for (auto end = order.end(); end != order.begin(); --end) {
+      std::pop_heap(order.begin(), end, later);
+      const auto [lb, f] = *(end - 1);
+      if (lb + 1e-9 >= best) break;
+      exact(f);
+      if (best <= 0.0) break;
     }
     if (best <= 0.0) break;
   }
