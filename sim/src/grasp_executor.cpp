@@ -259,10 +259,14 @@ LinkProximity GraspExecutor::Impl::local_query(int link, const Eigen::Isometry3d
     collision.gather_triangles(link, X_OL, cutoff + kMargin, &L);
     moved = 0.0;
   }
-  LinkProximity p = collision.link_triangles(link, X_OL, L.faces, cutoff);
-  if (p.distance <= L.radius - moved) return p;  // complete: exact (or at least the cutoff)
-  collision.gather_triangles(link, X_OL, cutoff + kMargin, &L);
-  return collision.link_triangles(link, X_OL, L.faces, cutoff);
+  LinkProximity p = collision.link_triangles(link, X_OL, L.faces, cutoff, L.nearest_face);
+  if (p.distance > L.radius - moved) {  // incomplete: a nearer triangle may be unlisted
+    const int hint = L.nearest_face;
+    collision.gather_triangles(link, X_OL, cutoff + kMargin, &L);
+    p = collision.link_triangles(link, X_OL, L.faces, cutoff, hint);
+  }
+  L.nearest_face = p.exact ? p.face : -1;
+  return p;
 }
 
 double GraspExecutor::Impl::min_object_distance(const std::vector<Eigen::Isometry3d>& X_OL,

@@ -376,7 +376,7 @@ void HandCollision::gather_triangles(int link, const Eigen::Isometry3d& X_OL, do
 }
 
 LinkProximity HandCollision::link_triangles(int link, const Eigen::Isometry3d& X_OL, const std::vector<int>& faces,
-                                            double cutoff) const {
+                                            double cutoff, int hint_face) const {
   const LinkShapes& shapes = impl_->links.at(static_cast<std::size_t>(link));
   const GraspObject::Impl& object = impl_->object->impl();
   LinkProximity out;
@@ -394,25 +394,6 @@ LinkProximity HandCollision::link_triangles(int link, const Eigen::Isometry3d& X
     const Eigen::Isometry3d X_OS = X_OL * shape.X_LS;
     const Eigen::Matrix3d R_SO = X_OS.linear().transpose();
     const Eigen::Vector3d p_SO = -(R_SO * X_OS.translation());
-    // Lower bound per triangle: its bounding sphere against the shape's box, then the separation
-    // along the box axes and the triangle normal (projections are 1-Lipschitz).
-    order.clear();
-    const Eigen::Vector3d& h = shape.half;
-    for (int f : faces) {
-      const auto fi = static_cast<std::size_t>(f);
-      const Eigen::Vector3d p = R_SO * object.face_centers[fi] + p_SO;
-      double lb = (p - p.cwiseMax(-h).cwiseMin(h)).norm() - object.face_radii[fi];
-      if (lb >= best) continue;
-      const auto& t = object.mesh.faces[fi];
-      const Eigen::Vector3d a = R_SO * vertices[static_cast<std::size_t>(t[0])] + p_SO;
-      const Eigen::Vector3d b = R_SO * vertices[static_cast<std::size_t>(t[1])] + p_SO;
-      const Eigen::Vector3d c = R_SO * vertices[static_cast<std::size_t>(t[2])] + p_SO;
-      const Eigen::Vector3d lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
-      lb = std::max(lb, (lo - h).cwiseMax(-h - hi).maxCoeff());
-      const Eigen::Vector3d n = R_SO * object.face_normals[fi];
-      lb = std::max(lb, std::abs(n.dot(a)) - n.cwiseAbs().dot(h));  // box centre is the origin
-      if (lb < best) order.emplace_back(lb, f);
-    }
     const fcl::Transform3d X(X_OS);
     const fcl::CollisionGeometryd* g = shape.geometry.get();
     auto exact = [&](int f) {
@@ -443,6 +424,30 @@ LinkProximity HandCollision::link_triangles(int link, const Eigen::Isometry3d& X
         out.face = f;
       }
     };
+    if (hint_face >= 0 && hint_face < static_cast<int>(object.mesh.faces.size())) {
+      exact(hint_face);
+      if (best <= 0.0) break;
+    }
+    // Lower bound per triangle: its bounding sphere against the shape's box, then the separation
+    // along the box axes and the triangle normal (projections are 1-Lipschitz).
+    order.clear();
+    const Eigen::Vector3d& h = shape.half;
+    for (int f : faces) {
+      if (f == hint_face) continue;
+      const auto fi = static_cast<std::size_t>(f);
+      const Eigen::Vector3d p = R_SO * object.face_centers[fi] + p_SO;
+      double lb = (p - p.cwiseMax(-h).cwiseMin(h)).norm() - object.face_radii[fi];
+      if (lb >= best) continue;
+      const auto& t = object.mesh.faces[fi];
+      const Eigen::Vector3d a = R_SO * vertices[static_cast<std::size_t>(t[0])] + p_SO;
+      const Eigen::Vector3d b = R_SO * vertices[static_cast<std::size_t>(t[1])] + p_SO;
+      const Eigen::Vector3d c = R_SO * vertices[static_cast<std::size_t>(t[2])] + p_SO;
+      const Eigen::Vector3d lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
+      lb = std::max(lb, (lo - h).cwiseMax(-h - hi).maxCoeff());
+      const Eigen::Vector3d n = R_SO * object.face_normals[fi];
+      lb = std::max(lb, std::abs(n.dot(a)) - n.cwiseAbs().dot(h));  // box centre is the origin
+      if (lb < best) order.emplace_back(lb, f);
+    }
     // Nearest bound first. The first exact distance usually ends the search, so it is taken before
     // the rest are ordered; only bounds below it (within GJK's own tolerance, 1e-7) go on a heap.
     if (order.empty()) continue;

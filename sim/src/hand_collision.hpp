@@ -46,6 +46,7 @@ struct LocalTriangles {
   Eigen::Isometry3d X_OL = Eigen::Isometry3d::Identity();
   double radius = 0.0;
   std::vector<int> faces;
+  int nearest_face = -1;  // the nearest face at the last query (-1: none)
 };
 
 /// Distance queries for one hand model against one object. Const and thread-safe.
@@ -83,8 +84,10 @@ class HandCollision {
   /// Exact link distance to the triangles `faces` (the same narrow phase as link_object's tree
   /// leaves): triangles whose bounding sphere is at least `cutoff` from a shape's bounding box are
   /// skipped; when none is nearer than `cutoff` the result is `cutoff`, not exact, without points.
+  /// `hint_face` (optional, any face index): measured first, so that a good guess (the link's
+  /// nearest face at its previous pose) prunes the list by its bounds alone; the result is the same.
   LinkProximity link_triangles(int link, const Eigen::Isometry3d& X_OL, const std::vector<int>& faces,
-                               double cutoff) const;
+                               double cutoff, int hint_face = -1) const;
   /// Link-link distance (0 when intersecting), or the bounding-sphere lower bound when it
   /// exceeds `cutoff`.
   double link_link(int a, const Eigen::Isometry3d& X_OA, int b, const Eigen::Isometry3d& X_OB,
