@@ -43,6 +43,7 @@ struct GraspObject::Impl {
   Eigen::Vector3i dims = Eigen::Vector3i::Ones();
   std::vector<int> cell_start;
   std::vector<int> cell_faces;
+  std::vector<Eigen::Vector4d> cell_spheres;  // per cell_faces entry: its face's centre and radius
   Eigen::Vector3i cell_of(const Eigen::Vector3d& p) const {
     const Eigen::Vector3d u = (p - grid_origin) / cell_size;
     Eigen::Vector3i c;
@@ -122,6 +123,11 @@ GraspObject::GraspObject(const TriangleMesh& mesh, const Eigen::Vector3d& center
     std::vector<int> fill(o.cell_start.begin(), o.cell_start.end() - 1);
     for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
       o.cell_faces[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell[f])]++)] = static_cast<int>(f);
+    }
+    o.cell_spheres.reserve(o.cell_faces.size());
+    for (int f : o.cell_faces) {
+      const auto fi = static_cast<std::size_t>(f);
+      o.cell_spheres.emplace_back(o.face_centers[fi].x(), o.face_centers[fi].y(), o.face_centers[fi].z(), o.face_radii[fi]);
     }
   }
   impl_->name = std::move(name);
@@ -340,33 +346,42 @@ void HandCollision::gather_triangles(int link, const Eigen::Isometry3d& X_OL, do
   out->faces.clear();
   if (shapes.shapes.empty()) return;
   const Eigen::Vector3d c = X_OL * shapes.center_L;
-  // Per shape: the object frame to the shape frame (its box is centred at the origin).
+  // Per shape: the object frame to the shape frame (its box is centred at the origin); the
+  // shapes' box in the object frame, grown by the radius and the largest face radius.
   thread_local std::vector<std::pair<Eigen::Matrix3d, Eigen::Vector3d>> to_shape;
   to_shape.clear();
+  Eigen::Vector3d box_lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d box_hi = -box_lo;
   for (const auto& shape : shapes.shapes) {
     const Eigen::Isometry3d X_OS = X_OL * shape.X_LS;
     const Eigen::Matrix3d R_SO = X_OS.linear().transpose();
     to_shape.emplace_back(R_SO, -(R_SO * X_OS.translation()));
+    const Eigen::Vector3d half_O = X_OS.linear().cwiseAbs() * shape.half;
+    box_lo = box_lo.cwiseMin(X_OS.translation() - half_O);
+    box_hi = box_hi.cwiseMax(X_OS.translation() + half_O);
   }
-  // Only faces whose centre lies in a grid cell within radius + link radius + largest face radius.
-  const double reach_max = radius + shapes.radius + object.max_face_radius;
-  const Eigen::Vector3i lo = object.cell_of(c - Eigen::Vector3d::Constant(reach_max));
-  const Eigen::Vector3i hi = object.cell_of(c + Eigen::Vector3d::Constant(reach_max));
+  const double grow = radius + object.max_face_radius;
+  const Eigen::Vector3d grow_lo = box_lo - Eigen::Vector3d::Constant(grow);
+  const Eigen::Vector3d grow_hi = box_hi + Eigen::Vector3d::Constant(grow);
+  if ((grow_lo.array() > object.box_hi.array()).any() || (grow_hi.array() < object.box_lo.array()).any()) return;
+  const Eigen::Vector3i lo = object.cell_of(grow_lo);
+  const Eigen::Vector3i hi = object.cell_of(grow_hi);
   for (int k = lo.z(); k <= hi.z(); ++k) {
     for (int j = lo.y(); j <= hi.y(); ++j) {
       const int row = object.dims.x() * (j + object.dims.y() * k);
       const auto begin = static_cast<std::size_t>(object.cell_start[static_cast<std::size_t>(row + lo.x())]);
       const auto end = static_cast<std::size_t>(object.cell_start[static_cast<std::size_t>(row + hi.x()) + 1]);
       for (std::size_t i = begin; i < end; ++i) {
-        const auto f = static_cast<std::size_t>(object.cell_faces[i]);
-        const double reach = radius + shapes.radius + object.face_radii[f];
-        if ((object.face_centers[f] - c).squaredNorm() > reach * reach) continue;
+        const Eigen::Vector4d& sphere = object.cell_spheres[i];
+        const Eigen::Vector3d center = sphere.head<3>();
+        const double reach = radius + shapes.radius + sphere.w();
+        if ((center - c).squaredNorm() > reach * reach) continue;
         // Within `radius` of some shape's box (a superset of the triangles within `radius` of the link).
         for (std::size_t s = 0; s < to_shape.size(); ++s) {
-          const Eigen::Vector3d p = to_shape[s].first * object.face_centers[f] + to_shape[s].second;
+          const Eigen::Vector3d p = to_shape[s].first * center + to_shape[s].second;
           const Eigen::Vector3d& h = shapes.shapes[s].half;
-          if ((p - p.cwiseMax(-h).cwiseMin(h)).norm() - object.face_radii[f] <= radius) {
-            out->faces.push_back(static_cast<int>(f));
+          if ((p - p.cwiseMax(-h).cwiseMin(h)).norm() - sphere.w() <= radius) {
+            out->faces.push_back(object.cell_faces[i]);
             break;
           }
         }
