@@ -26,6 +26,7 @@ find_package(urdfdom REQUIRED)
 find_package(fcl REQUIRED)
 find_package(nlohmann_json REQUIRED)
 set(MEDIAL_GRASP_SIM_HAND_SOURCES
+  src/approach_convention.cpp
   src/hand_description.cpp
   src/hand_model.cpp
   src/hand_collision.cpp

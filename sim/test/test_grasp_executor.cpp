@@ -135,6 +135,39 @@ TEST_F(ExecutorTest, RollConvention) {
   EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
 }
 
+// The grasp centre point convention turns the hand so that the model's gcp axis, 45 degrees
+// between palm normal and fingers, points along Pd; the roll still sets where the fingers point.
+TEST_F(ExecutorTest, GraspCenterPointConventionAlignsTheGcpAxis) {
+  ExecutorOptions options;
+  options.convention = ApproachConvention::kGraspCenterPoint;
+  GraspExecutor executor(hand_, *object_, options);
+  const Eigen::Vector3d a = hand_.description().gcp_approach_axis_H;
+  const Eigen::Vector3d f = hand_.description().finger_direction_H;
+  const Eigen::Vector3d n = hand_.description().palm_normal_H;
+  const Eigen::Vector3d Pd(-1, 0, 0);
+  const Eigen::Matrix3d R = executor.hand_orientation(Pd, 0.0);
+  EXPECT_NEAR((R * a - Pd).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(std::acos((R * n).dot(Pd)), M_PI / 4, 1e-9);
+  EXPECT_GT((R * f).z(), 0.5);  // roll 0: the fingers lean towards +z
+  EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
+  const GraspResult r = executor.execute(power_candidate());
+  EXPECT_TRUE(r.approach_contact);
+  EXPECT_NEAR((r.X_OH.linear() * a - power_candidate().approach_O.normalized()).norm(), 0.0, 1e-9);
+  EXPECT_NE(approach_convention_name(ApproachConvention::kGraspCenterPoint), std::string("palm_normal"));
+}
+
+TEST(ApproachConvention, NamesParseBack) {
+  for (ApproachConvention c : {ApproachConvention::kPalmNormal, ApproachConvention::kGraspCenterPoint}) {
+    ApproachConvention back = c == ApproachConvention::kPalmNormal ? ApproachConvention::kGraspCenterPoint
+                                                                    : ApproachConvention::kPalmNormal;
+    ASSERT_TRUE(parse_approach_convention(approach_convention_name(c), &back));
+    EXPECT_EQ(back, c);
+  }
+  ApproachConvention c = ApproachConvention::kGraspCenterPoint;
+  EXPECT_FALSE(parse_approach_convention("thumb", &c));
+  EXPECT_EQ(c, ApproachConvention::kGraspCenterPoint);
+}
+
 TEST_F(ExecutorTest, DeterministicAndBadCandidatesThrow) {
   GraspExecutor a(hand_, *object_), b(hand_, *object_);
   const GraspResult ra = a.execute(power_candidate());

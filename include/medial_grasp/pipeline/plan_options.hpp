@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "medial_grasp/sim/approach_convention.hpp"
+
 namespace medial_grasp {
 
 /// Which candidate generator feeds the evaluator (all share the same evaluator, Table I).
@@ -85,6 +87,10 @@ struct PlanOptions {
   double friction = 0.5;
   /// Edges of the linearised friction cone.
   int cone_edges = 8;
+  /// Hand axis moved along the approach direction (§III): the palm normal (Berenson et al.'s
+  /// reading, the default) or the hand model's grasp centre point axis (the public ARMAR-III
+  /// model's own, 45 degrees between palm normal and fingers). Applies to every planner alike.
+  ApproachConvention approach_axis = ApproachConvention::kPalmNormal;
   /// Worker threads for the evaluation; 0: every core.
   int jobs = 0;
   /// Also rank the K best grasps by robust quality (0: none).

@@ -233,6 +233,9 @@ struct PlanResult {
   std::string planner = "medial";
   /// Hand name, e.g. "armar3_right".
   std::string hand = "armar3_right";
+  /// Hand axis moved along the approach direction: "palm_normal" or "gcp"
+  /// (approach_convention_name; files without the field: "palm_normal").
+  std::string approach_axis = "palm_normal";
   /// Seed of every random generator of the plan.
   std::uint64_t seed = 0;
   /// Scalar parameters by name (resolution, friction, cone_edges, k1, k2, k3, d_thresh, d_cut, ...).

@@ -105,7 +105,8 @@ double median_fc_ratio(const std::vector<TableRow>& rows, const std::string& pla
                        const std::string& reference, int views = 0);
 
 /// The table as Markdown (paper numbers side by side) and as CSV with a header line.
-std::string table_markdown(const std::vector<TableRow>& rows);
+/// `approach_axis` (approach_convention_name of TableOptions::plan) is stated under the title.
+std::string table_markdown(const std::vector<TableRow>& rows, const std::string& approach_axis = "palm_normal");
 std::string table_csv(const std::vector<TableRow>& rows);
 
 /// Columns of table_csv(), in order.

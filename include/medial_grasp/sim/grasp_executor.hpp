@@ -6,20 +6,13 @@
 #include <Eigen/Core>
 
 #include "medial_grasp/interfaces/grasp_candidate.hpp"
+#include "medial_grasp/sim/approach_convention.hpp"
 #include "medial_grasp/sim/grasp_object.hpp"
 #include "medial_grasp/sim/grasp_quality.hpp"
 #include "medial_grasp/sim/grasp_result.hpp"
 #include "medial_grasp/sim/hand_model.hpp"
 
 namespace medial_grasp {
-
-/// Which hand axis is aligned with the approach direction Pd.
-enum class ApproachConvention {
-  /// The palm normal (paper, after Berenson et al.; default).
-  kPalmNormal,
-  /// The public ARMAR-III model's grasp centre point z axis (HandDescription::gcp_approach_axis_H).
-  kGraspCenterPoint,
-};
 
 /// Noise model of the robust quality (Dex-Net's robust metric).
 struct RobustOptions {

@@ -74,6 +74,7 @@ struct PlanCli {
   bool no_jitter = false;
   double resolution = 0.0, d_thresh = 0.0, d_cut = 0.0, slice_spacing = 0.0, baseline_spacing = 0.0;
   double min_object_angle_deg = 0.0;
+  std::string approach_axis = "palm_normal";
 };
 
 void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
@@ -94,6 +95,10 @@ void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
   app->add_flag("--left", o.left_hand, "Use the left hand (mirror image)");
   app->add_option("--friction", o.friction, "Coulomb friction coefficient mu (paper: 0.5)")->capture_default_str();
   app->add_option("--cone-edges", o.cone_edges, "Edges of the linearised friction cone")->capture_default_str();
+  app->add_option("--approach-axis", c->approach_axis,
+                  "Hand axis moved along the approach direction: palm_normal (Berenson et al.) or gcp "
+                  "(the hand model's grasp centre point axis)")
+      ->capture_default_str();
   app->add_option("--k1", o.k1, "Slice rule constant k1: hull points of a circle (paper: 40)")->capture_default_str();
   app->add_option("--k2", o.k2, "Slice rule constant k2 (paper: 10)")->capture_default_str();
   app->add_option("--k3", o.k3, "Slice rule constant k3: hull area [m^2] (paper: 0.0001)")->capture_default_str();
@@ -126,6 +131,9 @@ std::string finish_plan_cli(PlanCli* c) {
   mg::PlanOptions& o = c->options;
   if (!mg::parse_planner_kind(c->planner, &o.planner)) {
     return "--planner: unknown planner '" + c->planner + "' (medial, grid, surface-normal)";
+  }
+  if (!mg::parse_approach_convention(c->approach_axis, &o.approach_axis)) {
+    return "--approach-axis: unknown axis '" + c->approach_axis + "' (palm_normal, gcp)";
   }
   mg::Status s = mg::parse_units(c->units, &o.unit_scale);
   if (!s.ok()) return "--units: " + s.message();
@@ -291,10 +299,11 @@ struct TableCommand {
     printer.finish();
     const std::string md = (std::filesystem::path(out_dir) / "table.md").string();
     const std::string csv = (std::filesystem::path(out_dir) / "table.csv").string();
-    int rc = report(mg::write_file_atomically(md, mg::table_markdown(rows)), "");
+    const std::string markdown = mg::table_markdown(rows, mg::approach_convention_name(options.plan.approach_axis));
+    int rc = report(mg::write_file_atomically(md, markdown), "");
     if (rc == 0) rc = report(mg::write_file_atomically(csv, mg::table_csv(rows)), "");
     if (rc != 0) return rc;
-    std::fputs(mg::table_markdown(rows).c_str(), stdout);
+    std::fputs(markdown.c_str(), stdout);
     std::printf("\nwrote %s and %s\n", md.c_str(), csv.c_str());
     // Rows of plans stopped by --time-budget are kept with their status; the table is complete.
     if (status.code() == mg::StatusCode::kTimeout) {

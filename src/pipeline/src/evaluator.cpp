@@ -27,6 +27,7 @@ class SimEvaluator final : public CandidateEvaluator {
     ExecutorOptions eo;
     eo.quality.friction = options.friction;
     eo.quality.cone_edges = options.cone_edges;
+    eo.convention = options.approach_axis;
     eo.support_normal = Eigen::Vector3d::UnitZ();
     eo.support_offset = info.bbox_min.z();  // The object stands on its support plane.
     eo.robust.samples = options.robust_samples;

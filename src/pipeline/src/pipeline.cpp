@@ -367,6 +367,7 @@ Status load_stage(const PlanOptions& options, const InlineObject* inline_object,
   s = load_hand(options, &loaded->hand);
   if (!s.ok()) return s;
   r->hand = loaded->hand.spec().name;
+  r->approach_axis = approach_convention_name(options.approach_axis);
   loaded->rho = options.resolution ? *options.resolution : (in.builtin ? in.paper.resolution : 0.01);
   s = check_object_scale(in.mesh, loaded->rho, options.object);
   if (!s.ok()) return s;

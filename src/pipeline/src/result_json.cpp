@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "medial_grasp/pipeline/atomic_file.hpp"
+#include "medial_grasp/sim/approach_convention.hpp"
 
 namespace medial_grasp {
 namespace {
@@ -438,6 +439,11 @@ void parse_result(const Json& doc, PlanResult* out) {
     throw Invalid("planner: unknown value '" + out->planner + "'");
   }
   out->hand = get_string(doc, "hand", "");
+  out->approach_axis = get_string(doc, "approach_axis", "palm_normal");
+  ApproachConvention axis;
+  if (!parse_approach_convention(out->approach_axis, &axis)) {
+    throw Invalid("approach_axis: unknown value '" + out->approach_axis + "' (palm_normal, gcp)");
+  }
   out->seed = 0;
   if (doc.contains("seed")) {
     if (!doc["seed"].is_number_unsigned() && !(doc["seed"].is_number_integer() && doc["seed"].get<std::int64_t>() >= 0)) {
@@ -541,6 +547,7 @@ std::string result_to_json(const PlanResult& r, bool with_geometry, int indent) 
                        {"warnings", o.warnings}};
   doc["planner"] = r.planner;
   doc["hand"] = r.hand;
+  doc["approach_axis"] = r.approach_axis;
   doc["seed"] = r.seed;
   Json params = Json::object();
   for (const auto& [key, value] : r.params) params[key] = finite(value, key.c_str());

@@ -70,6 +70,7 @@ TEST_F(CliErrors, BadValues) {
   expect_usage_error("plan salt_can --out out.json --planner magic", "--planner");
   expect_usage_error("plan salt_can --out out.json --units furlong", "--units");
   expect_usage_error("plan salt_can --out out.json --up w", "--up");
+  expect_usage_error("plan salt_can --out out.json --approach-axis thumb", "--approach-axis");
   expect_usage_error("plan salt_can --out out.json --friction abc", "--friction");
   expect_usage_error("plan salt_can --out out.json --d-back=-0.1", "--d-back");
   expect_usage_error("plan salt_can --out no_dir/out.json", "no_dir");

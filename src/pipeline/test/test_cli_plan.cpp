@@ -1,8 +1,10 @@
 // End-to-end tests of `medial_grasp plan`, `table` and `render` on the paper's objects.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -62,6 +64,30 @@ TEST_F(CliPlan, EveryPaperObjectWritesAValidResult) {
                 mg::kAddressSanitized || std::string(object) == "salad_bowl" ? 0.02 : 0.01, 1e-12);
     EXPECT_NEAR(result.params.at("d_cut"), 5.0 * result.params.at("resolution"), 1e-12);
     EXPECT_NE(r.out.find("force closure"), std::string::npos);
+  }
+}
+
+// --approach-axis gcp: every hand pose has the model's gcp axis along its approach direction, the
+// file says so, and the default stays the palm normal.
+TEST_F(CliPlan, ApproachAxisOption) {
+  ASSERT_EQ(run_cli("plan cup --quiet --resolution 0.02 --approach-axis gcp --out gcp.json", dir_).code, 0);
+  ASSERT_EQ(run_cli("plan cup --quiet --resolution 0.02 --out palm.json", dir_).code, 0);
+  const Json gcp = load_json(dir_ / "gcp.json"), palm = load_json(dir_ / "palm.json");
+  EXPECT_EQ(gcp["approach_axis"], "gcp");
+  EXPECT_EQ(palm["approach_axis"], "palm_normal");
+  ASSERT_GT(gcp["grasps"].size(), 0u);
+  ASSERT_EQ(gcp["grasps"].size(), palm["grasps"].size());
+  const Eigen::Vector3d a_gcp(-std::sqrt(0.5), 0.0, std::sqrt(0.5)), a_palm(-1.0, 0.0, 0.0);
+  auto axis_error = [](const Json& g, const Eigen::Vector3d& a_H) {
+    const auto& q = g["hand_pose"]["quaternion_wxyz"];
+    const Eigen::Quaterniond R(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>());
+    const Eigen::Vector3d Pd(g["approach"][0].get<double>(), g["approach"][1].get<double>(),
+                             g["approach"][2].get<double>());
+    return (R * a_H - Pd.normalized()).norm();
+  };
+  for (std::size_t i = 0; i < gcp["grasps"].size(); ++i) {
+    EXPECT_LT(axis_error(gcp["grasps"][i], a_gcp), 1e-6) << i;
+    EXPECT_LT(axis_error(palm["grasps"][i], a_palm), 1e-6) << i;
   }
 }
 

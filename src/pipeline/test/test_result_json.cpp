@@ -114,6 +114,9 @@ TEST(ResultJson, RejectsInvalidDocuments) {
   d = good;
   d["top"] = Json::array({5});
   cases.push_back({"top", d, "top"});
+  d = good;
+  d["approach_axis"] = "sideways";
+  cases.push_back({"approach axis", d, "approach_axis"});
   for (const Case& c : cases) {
     const mg::Status s = parse(c.doc);
     EXPECT_EQ(s.code(), mg::StatusCode::kInvalidInput) << c.what;
