@@ -96,6 +96,13 @@ struct GraspExecutor::Impl {
   double target_gap() const { return 0.5 * (options.contact_band_min + options.contact_band_max); }
 
   void setup();
+  // The hand point that travels along the approach line through the target: the palm centre, or
+  // with the grasp centre point convention the origin of the model's "gcp" frame (when it has one).
+  Eigen::Vector3d approach_point_H() const {
+    if (options.convention == ApproachConvention::kGraspCenterPoint && gcp_point_H.allFinite()) return gcp_point_H;
+    return model->description().palm_center_H;
+  }
+  Eigen::Vector3d gcp_point_H = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   double reach(const std::string& preshape, const Eigen::VectorXd& q);
   double min_object_distance(const std::vector<Eigen::Isometry3d>& X_OL, const Eigen::Vector3d& shift);
   double lower_bound(int link, const Eigen::Isometry3d& X_OL) const;
@@ -108,6 +115,12 @@ struct GraspExecutor::Impl {
 
 void GraspExecutor::Impl::setup() {
   const auto& links = model->links();
+  // The gcp frame is fixed to the hand base: any preshape gives its point.
+  const std::string& preshape = model->description().default_preshape;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (links[i].name != "gcp" || model->description().find_preshape(preshape) == nullptr) continue;
+    gcp_point_H = kinematics.link_poses(model->preshape_q(preshape), Eigen::Isometry3d::Identity())[i].translation();
+  }
   const auto& joints = model->joints();
   finger_of_link.assign(links.size(), -1);
   for (std::size_t i = 0; i < links.size(); ++i) {
@@ -197,7 +210,7 @@ double GraspExecutor::Impl::reach(const std::string& preshape, const Eigen::Vect
   if (it != reach_by_preshape.end()) return it->second;
   const auto& X = kinematics.link_poses(q, Eigen::Isometry3d::Identity());
   double r = 0.0;
-  const Eigen::Vector3d& p = model->description().palm_center_H;
+  const Eigen::Vector3d p = approach_point_H();
   for (int link : shape_links) {
     for (const auto& c : collision.corners_L(link)) r = std::max(r, (X[static_cast<std::size_t>(link)] * c - p).norm());
   }
@@ -342,7 +355,7 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
     Pd = *R_noise * Pd;
     Pt += *p_noise;
   }
-  const Eigen::Vector3d& p_HP = model->description().palm_center_H;
+  const Eigen::Vector3d p_HP = approach_point_H();
   const double r_hand = reach(preshape, q0);
   const double clear = object->bounding_radius() + r_hand + options.start_margin;
   const double s0 = (Pt - object->bounding_center()).dot(Pd) + clear;

@@ -136,7 +136,8 @@ TEST_F(ExecutorTest, RollConvention) {
 }
 
 // The grasp centre point convention turns the hand so that the model's gcp axis, 45 degrees
-// between palm normal and fingers, points along Pd; the roll still sets where the fingers point.
+// between palm normal and fingers, points along Pd, and moves the gcp (-0.040, 0.020, 0.090 in
+// the URDF) along the line through the target; the roll still sets where the fingers point.
 TEST_F(ExecutorTest, GraspCenterPointConventionAlignsTheGcpAxis) {
   ExecutorOptions options;
   options.convention = ApproachConvention::kGraspCenterPoint;
@@ -153,6 +154,12 @@ TEST_F(ExecutorTest, GraspCenterPointConventionAlignsTheGcpAxis) {
   const GraspResult r = executor.execute(power_candidate());
   EXPECT_TRUE(r.approach_contact);
   EXPECT_NEAR((r.X_OH.linear() * a - power_candidate().approach_O.normalized()).norm(), 0.0, 1e-9);
+  // The model's grasp centre point (not the palm centre) travels on the line through the target.
+  const Eigen::Vector3d p_gcp = r.X_OH * Eigen::Vector3d(-0.040, 0.020, 0.090);
+  EXPECT_NEAR(p_gcp.y(), power_candidate().target_O.y(), 1e-9);
+  EXPECT_NEAR(p_gcp.z(), power_candidate().target_O.z(), 1e-9);
+  const Eigen::Vector3d p_palm = r.X_OH * hand_.description().palm_center_H;
+  EXPECT_GT(std::hypot(p_palm.y(), p_palm.z() - power_candidate().target_O.z()), 0.01);
   EXPECT_NE(approach_convention_name(ApproachConvention::kGraspCenterPoint), std::string("palm_normal"));
 }
 

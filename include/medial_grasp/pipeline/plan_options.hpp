@@ -87,9 +87,10 @@ struct PlanOptions {
   double friction = 0.5;
   /// Edges of the linearised friction cone.
   int cone_edges = 8;
-  /// Hand axis moved along the approach direction (§III): the palm normal (Berenson et al.'s
-  /// reading, the default) or the hand model's grasp centre point axis (the public ARMAR-III
-  /// model's own, 45 degrees between palm normal and fingers). Applies to every planner alike.
+  /// Hand frame moved along the approach direction (§III): the palm normal and palm centre
+  /// (Berenson et al.'s reading, the default) or the hand model's grasp centre point frame (the
+  /// public ARMAR-III model's own: axis 45 degrees between palm normal and fingers, origin between
+  /// thumb and fingers). Applies to every planner alike.
   ApproachConvention approach_axis = ApproachConvention::kPalmNormal;
   /// Worker threads for the evaluation; 0: every core.
   int jobs = 0;

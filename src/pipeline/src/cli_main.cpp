@@ -97,7 +97,7 @@ void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
   app->add_option("--cone-edges", o.cone_edges, "Edges of the linearised friction cone")->capture_default_str();
   app->add_option("--approach-axis", c->approach_axis,
                   "Hand axis moved along the approach direction: palm_normal (Berenson et al.) or gcp "
-                  "(the hand model's grasp centre point axis)")
+                  "(the hand model's grasp centre point frame: axis and point)")
       ->capture_default_str();
   app->add_option("--k1", o.k1, "Slice rule constant k1: hull points of a circle (paper: 40)")->capture_default_str();
   app->add_option("--k2", o.k2, "Slice rule constant k2 (paper: 10)")->capture_default_str();

@@ -208,7 +208,7 @@ std::string table_markdown(const std::vector<TableRow>& rows, const std::string&
   std::ostringstream out;
   out << "# Table I reproduced\n\n"
       << "Hand axis moved along the approach direction: " << approach_axis
-      << (approach_axis == "gcp" ? " (the hand model's grasp centre point axis).\n\n"
+      << (approach_axis == "gcp" ? " (the hand model's grasp centre point frame, axis and point).\n\n"
                                  : " (the palm normal, Berenson et al.).\n\n")
       << "Candidates and force-closure (FC) percentage per planner, side by side with the paper's own\n"
       << "numbers (Przybylski et al., Table I; `-` where the paper has none). FC % is over every evaluated\n"
