@@ -210,6 +210,8 @@ void RequestCommand::setup(CLI::App* app) {
   app->add_flag("--left", options.left_hand, "Use the left hand (mirror image)");
   app->add_option("--friction", options.friction, "Coulomb friction coefficient mu")->capture_default_str();
   app->add_option("--cone-edges", options.cone_edges, "Edges of the linearised friction cone")->capture_default_str();
+  app->add_option("--approach-axis", approach_axis, "Hand frame moved along the approach: palm_normal|gcp")
+      ->capture_default_str();
   app->add_option("--k1", options.k1, "Slice rule constant k1")->capture_default_str();
   app->add_option("--k2", options.k2, "Slice rule constant k2")->capture_default_str();
   app->add_option("--k3", options.k3, "Slice rule constant k3 [m^2]")->capture_default_str();
@@ -232,6 +234,9 @@ int RequestCommand::run() {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   if (!parse_planner_kind(planner, &options.planner)) return usage("--planner: unknown planner '" + planner + "'");
+  if (!parse_approach_convention(approach_axis, &options.approach_axis)) {
+    return usage("--approach-axis: unknown axis '" + approach_axis + "' (palm_normal, gcp)");
+  }
   Status s = parse_units(units, &options.unit_scale);
   if (!s.ok()) return usage("--units: " + s.message());
   auto opt = [](double v) { return v == 0.0 ? std::optional<double>() : std::optional<double>(v); };

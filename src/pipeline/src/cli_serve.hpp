@@ -46,6 +46,7 @@ struct ServeCommand {
 struct RequestCommand {
   PlanOptions options;
   std::string planner = "medial";
+  std::string approach_axis = "palm_normal";
   std::string units = "m";
   double resolution = 0.0, d_thresh = 0.0, d_cut = 0.0, slice_spacing = 0.0, baseline_spacing = 0.0;
   bool no_jitter = false;

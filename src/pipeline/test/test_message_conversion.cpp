@@ -235,6 +235,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   r.options.left_hand = true;
   r.options.jitter = false;
   r.options.cone_edges = 6;
+  r.options.approach_axis = mg::ApproachConvention::kGraspCenterPoint;
   msg::ObjectRequest m;
   ASSERT_TRUE(mg::request_to_message(r, &m).ok());
   EXPECT_EQ(m.source_kind(), msg::ObjectRequest_Constants::SOURCE_BUILTIN);
@@ -250,7 +251,27 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   EXPECT_TRUE(back.options.left_hand);
   EXPECT_FALSE(back.options.jitter);
   EXPECT_EQ(back.options.cone_edges, 6);
+  EXPECT_EQ(back.options.approach_axis, mg::ApproachConvention::kGraspCenterPoint);
   EXPECT_FALSE(back.options.d_thresh.has_value());
+}
+
+TEST(MessageConversion, RequestWithUnknownApproachAxisIsRejected) {
+  mg::PlanRequest r;
+  r.header = header();
+  r.options.object = "salt_can";
+  msg::ObjectRequest m;
+  ASSERT_TRUE(mg::request_to_message(r, &m).ok());
+  bool found = false;
+  for (auto& p : m.parameters()) {
+    if (p.name().to_string() != "approach_axis") continue;
+    p.value() = "sideways";
+    found = true;
+  }
+  ASSERT_TRUE(found);
+  mg::PlanRequest back;
+  const mg::Status s = mg::request_from_message(m, &back);
+  EXPECT_EQ(s.code(), mg::StatusCode::kInvalidInput);
+  EXPECT_NE(s.message().find("approach_axis"), std::string::npos) << s.message();
 }
 
 TEST(MessageConversion, InlineMeshRoundTrip) {
