@@ -384,11 +384,12 @@ TEST(DdsComponents, EnforcedSecurityAnswersAnAuthenticatedClientOnly) {
 }
 
 TEST(DdsComponents, EvaluatorJoiningMidRequestTakesAShareOfWhatIsLeft) {
-  // The paper's 1 cm resolution (one back-off distance) gives the first evaluator several seconds of
-  // work, time for a second one to start, be discovered and take its share of the rest (2 cm is as
-  // much work for the sanitizer build's tool).
-  const std::string options = std::string("--resolution ") + (MEDIAL_GRASP_SANITIZED ? "0.02" : "0.01") +
-                              " --d-back 0 --seed 5";
+  // The baseline's 3904 candidates at the paper's 1 cm (one back-off distance) give the first
+  // evaluator about 4 s of work, time for a second one to start, be discovered and take its share of
+  // the rest (976 at 2 cm are as much work for the sanitizer build's tool). The medial planner's 742
+  // took 1.3 s after the narrow-phase speed-up of 2026-12-22: the first evaluator did them all.
+  const std::string options = std::string("--planner surface-normal --baseline-spacing ") +
+                              (MEDIAL_GRASP_SANITIZED ? "0.02" : "0.01") + " --d-back 0 --seed 5";
   const fs::path dir = temp_dir("join");
   Child pipeline("serve --components surface_sampler,medial_analyzer" + dds(218), dir / "pipeline.log");
   Child first("serve --components grasp_evaluator --verbose --instance first" + dds(218), dir / "first.log");
