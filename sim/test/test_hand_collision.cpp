@@ -17,6 +17,13 @@ namespace {
 
 const std::string kModels = MEDIAL_GRASP_MODELS_SOURCE_DIR;
 
+/// A rotation from a normalised random quaternion (not uniform on SO(3); enough to vary poses).
+Eigen::Matrix3d random_rotation(std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  return Eigen::Quaterniond(Eigen::Vector4d(unit(rng), unit(rng), unit(rng), unit(rng)).normalized())
+      .toRotationMatrix();
+}
+
 class HandCollisionTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -41,8 +48,7 @@ TEST_F(HandCollisionTest, LocalTrianglesMatchTreeSearchNearACylinder) {
     if (!collision.has_shapes(link)) continue;
     for (int k = 0; k < 60; ++k) {
       Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-      X.linear() = Eigen::Quaterniond(Eigen::Vector4d(unit(rng), unit(rng), unit(rng), unit(rng)).normalized())
-                       .toRotationMatrix();
+      X.linear() = random_rotation(rng);
       const double angle = 3.14159 * unit(rng);
       const double radius = 0.04 + collision.sphere_radius(link) * (0.3 + 0.7 * (0.5 + 0.5 * unit(rng)));
       X.translation() = Eigen::Vector3d(radius * std::cos(angle), radius * std::sin(angle), 0.06 + 0.05 * unit(rng)) -
@@ -81,8 +87,7 @@ TEST_F(HandCollisionTest, GatheredListHoldsEveryTriangleWithinItsRadius) {
     if (!collision.has_shapes(link)) continue;
     for (int k = 0; k < 12; ++k) {
       Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-      X.linear() = Eigen::Quaterniond(Eigen::Vector4d(unit(rng), unit(rng), unit(rng), unit(rng)).normalized())
-                       .toRotationMatrix();
+      X.linear() = random_rotation(rng);
       const double spread = k < 10 ? 0.08 : 0.5;
       X.translation() = spread * Eigen::Vector3d(unit(rng), unit(rng), 0.3 * unit(rng)) -
                         X.linear() * collision.sphere_center_L(link);

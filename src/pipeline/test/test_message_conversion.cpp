@@ -224,6 +224,16 @@ TEST(MessageConversion, FailedGraspResultIsReportedAsInternal) {
   EXPECT_NE(s.message().find("simulation diverged"), std::string::npos);
 }
 
+/// The message of a default request for the built-in salt can.
+msg::ObjectRequest salt_can_request() {
+  mg::PlanRequest r;
+  r.header = header();
+  r.options.object = "salt_can";
+  msg::ObjectRequest m;
+  EXPECT_TRUE(mg::request_to_message(r, &m).ok());
+  return m;
+}
+
 TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   mg::PlanRequest r;
   r.header = header();
@@ -256,11 +266,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
 }
 
 TEST(MessageConversion, RequestWithUnknownApproachAxisIsRejected) {
-  mg::PlanRequest r;
-  r.header = header();
-  r.options.object = "salt_can";
-  msg::ObjectRequest m;
-  ASSERT_TRUE(mg::request_to_message(r, &m).ok());
+  msg::ObjectRequest m = salt_can_request();
   bool found = false;
   for (auto& p : m.parameters()) {
     if (p.name().to_string() != "approach_axis") continue;
@@ -347,11 +353,7 @@ TEST(MessageConversion, InlineMeshWithIndexOutOfRangeIsRejected) {
 }
 
 TEST(MessageConversion, RequestWithUnknownParameterIsRejected) {
-  mg::PlanRequest r;
-  r.header = header();
-  r.options.object = "salt_can";
-  msg::ObjectRequest m;
-  ASSERT_TRUE(mg::request_to_message(r, &m).ok());
+  msg::ObjectRequest m = salt_can_request();
   msg::Parameter p;
   p.name("warp_factor");
   p.value("9");
@@ -363,11 +365,7 @@ TEST(MessageConversion, RequestWithUnknownParameterIsRejected) {
 }
 
 TEST(MessageConversion, RequestWithOutOfRangeOptionIsRejected) {
-  mg::PlanRequest r;
-  r.header = header();
-  r.options.object = "salt_can";
-  msg::ObjectRequest m;
-  ASSERT_TRUE(mg::request_to_message(r, &m).ok());
+  msg::ObjectRequest m = salt_can_request();
   for (auto& p : m.parameters()) {
     if (p.name().to_string() == "friction") p.value("-1");
   }
@@ -376,11 +374,7 @@ TEST(MessageConversion, RequestWithOutOfRangeOptionIsRejected) {
 }
 
 TEST(MessageConversion, RequestWithUnknownSourceKindIsRejected) {
-  mg::PlanRequest r;
-  r.header = header();
-  r.options.object = "salt_can";
-  msg::ObjectRequest m;
-  ASSERT_TRUE(mg::request_to_message(r, &m).ok());
+  msg::ObjectRequest m = salt_can_request();
   m.source_kind(42);
   mg::PlanRequest back;
   EXPECT_EQ(mg::request_from_message(m, &back).code(), mg::StatusCode::kInvalidInput);
