@@ -136,8 +136,13 @@ bool parse(const json& j, const std::string& folder, HandDescription* d, std::st
       !read_unit(j, "gcp_approach_axis", &d->gcp_approach_axis_H, error)) {
     return false;
   }
-  if (!read_positive(j, "largest_ball_diameter", &d->largest_ball_diameter, error) ||
-      !read_positive(j, "aperture", &d->aperture, error) ||
+  if (!read_positive(j, "largest_ball_diameter", &d->largest_ball_diameter, error)) return false;
+  d->gcp_largest_ball_diameter = d->largest_ball_diameter;
+  if (j.contains("gcp_largest_ball_diameter") &&
+      !read_positive(j, "gcp_largest_ball_diameter", &d->gcp_largest_ball_diameter, error)) {
+    return false;
+  }
+  if (!read_positive(j, "aperture", &d->aperture, error) ||
       !read_string(j, "default_preshape", &d->default_preshape, error)) {
     return false;
   }
@@ -227,7 +232,12 @@ bool parse(const json& j, const std::string& folder, HandDescription* d, std::st
 
 }  // namespace
 
-HandSpec HandDescription::to_hand_spec() const {
+double HandDescription::largest_ball_diameter_for(ApproachConvention convention) const {
+  return convention == ApproachConvention::kGraspCenterPoint ? gcp_largest_ball_diameter
+                                                              : largest_ball_diameter;
+}
+
+HandSpec HandDescription::to_hand_spec(ApproachConvention convention) const {
   HandSpec spec;
   spec.name = name;
   for (const auto& p : preshapes) spec.preshapes.push_back(p.name);
@@ -235,7 +245,7 @@ HandSpec HandDescription::to_hand_spec() const {
   spec.palm_normal_H = palm_normal_H;
   spec.palm_center_H = palm_center_H;
   spec.finger_direction_H = finger_direction_H;
-  spec.largest_ball_diameter = largest_ball_diameter;
+  spec.largest_ball_diameter = largest_ball_diameter_for(convention);
   spec.aperture = aperture;
   return spec;
 }

@@ -49,6 +49,18 @@ TEST(HandModel, Armar3StructureMatchesFactSheet) {
   EXPECT_THROW(model.preshape_q("no_such_preshape"), std::invalid_argument);
 }
 
+TEST(HandModel, SpecCarriesTheBallOfTheApproachConvention) {
+  const HandModel model = load("armar3_hand.hand.json");
+  EXPECT_DOUBLE_EQ(model.description().to_hand_spec(ApproachConvention::kPalmNormal).largest_ball_diameter, 0.10);
+  EXPECT_DOUBLE_EQ(model.description().to_hand_spec(ApproachConvention::kGraspCenterPoint).largest_ball_diameter,
+                   0.118);
+}
+
+TEST(HandModel, GcpBallDefaultsToThePalmNormalOne) {
+  const HandModel model = load("parallel_gripper.hand.json");
+  EXPECT_DOUBLE_EQ(model.description().gcp_largest_ball_diameter, model.description().largest_ball_diameter);
+}
+
 TEST(HandModel, Armar3ZeroPoseMatchesFactSheet) {
   const HandModel model = load("armar3_hand.hand.json");
   HandKinematics kin(model);

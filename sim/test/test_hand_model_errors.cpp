@@ -154,6 +154,12 @@ TEST_F(HandModelErrors, CompanionErrorsNameTheField) {
   EXPECT_NE(s.message().find("broken.hand.json"), std::string::npos);
 }
 
+TEST_F(HandModelErrors, GcpBallDiameterMustBePositive) {
+  const Status s = load(base() + joint("j", "revolute", "palm", "finger"), R"(, "gcp_largest_ball_diameter": -0.1)");
+  EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
+  EXPECT_NE(s.message().find("gcp_largest_ball_diameter"), std::string::npos) << s.message();
+}
+
 TEST_F(HandModelErrors, PreshapeOutsideLimits) {
   const Status s = load(base() + joint("j", "revolute", "palm", "finger"),
                         R"(, "preshapes": {"open": {"tool_frame": "palm", "joints": {"j": 2.0}}})");

@@ -52,6 +52,8 @@ struct Outcome {
   bool force_closure = false;
   /// Some grasp is force closure with the thumb and all four fingers touching.
   bool enveloping = false;
+  /// Every one of the four grasps is force closure.
+  bool always_force_closure = true;
   /// Per grasp (roll, d_back): FC flag, epsilon, fingers touching.
   std::string detail;
 };
@@ -61,8 +63,10 @@ std::string finger_of(const std::string& link) { return link.substr(0, link.find
 /// Executes the four grasps (roll +-pi/2, d_back 0 / 0.025) on `object`, approaching along -x
 /// with the palm centre on the line through `axis_point` + `shift` * (finger direction).
 Outcome grasp(const HandModel& hand, const GraspObject& object, const Eigen::Vector3d& axis_point,
-              double shift = 0.0) {
-  GraspExecutor executor(hand, object);
+              double shift = 0.0, ApproachConvention convention = ApproachConvention::kPalmNormal) {
+  ExecutorOptions options;
+  options.convention = convention;
+  GraspExecutor executor(hand, object, options);
   Outcome out;
   for (double roll : {M_PI / 2, -M_PI / 2}) {
     for (double d_back : {0.0, 0.025}) {
@@ -87,6 +91,7 @@ Outcome grasp(const HandModel& hand, const GraspObject& object, const Eigen::Vec
       }
       out.force_closure |= r.quality.force_closure;
       out.enveloping |= r.quality.force_closure && all;
+      out.always_force_closure &= r.quality.force_closure;
       char buf[64];
       std::snprintf(buf, sizeof buf, " | %s %.4f %s", r.quality.force_closure ? "FC" : "no",
                     r.quality.epsilon, touching.c_str());
@@ -96,18 +101,20 @@ Outcome grasp(const HandModel& hand, const GraspObject& object, const Eigen::Vec
   return out;
 }
 
-Outcome grasp_cylinder(const HandModel& hand, double diameter, double shift = 0.0) {
+Outcome grasp_cylinder(const HandModel& hand, double diameter, double shift = 0.0,
+                       ApproachConvention convention = ApproachConvention::kPalmNormal) {
   const double h = 0.20;
   const TriangleMesh mesh = test::cylinder_mesh(0.5 * diameter, h, 0.0, 96);
   const GraspObject object(mesh, Eigen::Vector3d(0, 0, 0.5 * h), std::hypot(0.5 * diameter, 0.5 * h),
                            "cylinder");
-  return grasp(hand, object, Eigen::Vector3d(0, 0, 0.5 * h), shift);
+  return grasp(hand, object, Eigen::Vector3d(0, 0, 0.5 * h), shift, convention);
 }
 
-Outcome grasp_sphere(const HandModel& hand, double diameter) {
+Outcome grasp_sphere(const HandModel& hand, double diameter,
+                     ApproachConvention convention = ApproachConvention::kPalmNormal) {
   const Eigen::Vector3d c(0, 0, 0.1);
   const GraspObject object(test::sphere_mesh(0.5 * diameter, c, 32, 64), c, 0.5 * diameter, "sphere");
-  return grasp(hand, object, c);
+  return grasp(hand, object, c, 0.0, convention);
 }
 
 /// Largest diameter with an enveloping force-closure grasp (0 if none).
@@ -116,6 +123,13 @@ double largest_enveloped(const std::vector<double>& d, const std::vector<Outcome
   for (std::size_t i = 0; i < d.size(); ++i) {
     if (o[i].enveloping) largest = d[i];
   }
+  return largest;
+}
+
+/// Largest diameter up to which (in sweep order) every one of the four grasps is force closure.
+double largest_always_closed(const std::vector<double>& d, const std::vector<Outcome>& o) {
+  double largest = 0.0;
+  for (std::size_t i = 0; i < d.size() && o[i].always_force_closure; ++i) largest = d[i];
   return largest;
 }
 
@@ -180,6 +194,37 @@ TEST_F(LargestBall, ApproachLineFurtherAlongTheFingersWidensTheGrasp) {
   for (double diameter : d) o.push_back(grasp_cylinder(hand_, diameter, 0.03));
   print("cylinder, approach line shifted 0.03 m along the fingers", d, o);
   for (std::size_t i = 0; i < d.size(); ++i) EXPECT_TRUE(o[i].enveloping) << d[i];
+}
+
+TEST_F(LargestBall, EveryTestGraspClosesUpToTheCompanionFigureWithThePalmNormal) {
+  // The stricter reading (all four grasps force closure, both d_back values, rather than one
+  // enveloping) gives the same 0.100 m with the palm normal, so both figures of the companion file
+  // (this one and gcp_largest_ball_diameter) follow one rule.
+  const std::vector<double> d = diameters();
+  const std::vector<Outcome> c = sweep("cylinder", d, [&](double diameter) { return grasp_cylinder(hand_, diameter); });
+  const std::vector<Outcome> s = sweep("sphere", d, [&](double diameter) { return grasp_sphere(hand_, diameter); });
+  const double cylinders = largest_always_closed(d, c), spheres = largest_always_closed(d, s);
+  std::printf("palm normal: every grasp closes on cylinders up to %.3f, spheres up to %.3f\n", cylinders, spheres);
+  EXPECT_NEAR(std::min(cylinders, spheres), hand_.description().largest_ball_diameter, 1e-9);
+}
+
+TEST_F(LargestBall, GcpFrameClosesUpToItsCompanionFigure) {
+  // The gcp frame moved along the approach (ApproachConvention::kGraspCenterPoint). Measured
+  // 2026-12-22: every grasp closes on cylinders up to 0.118 m and spheres up to 0.125 m; from
+  // 0.119 m the cylinder's d_back = 0 grasps fail while the d_back = 0.025 m ones close up to
+  // 0.164 m (spheres 0.161 m) with epsilon 0.0005-0.007 near that cut.
+  std::vector<double> d;
+  for (int k = 6; k <= 11; ++k) d.push_back(0.01 * k);
+  for (int k = 111; k <= 126; ++k) d.push_back(0.001 * k);
+  d.push_back(0.16);
+  const auto gcp = ApproachConvention::kGraspCenterPoint;
+  const std::vector<Outcome> c = sweep("cylinder, gcp frame", d, [&](double diameter) { return grasp_cylinder(hand_, diameter, 0.0, gcp); });
+  const std::vector<Outcome> s = sweep("sphere, gcp frame", d, [&](double diameter) { return grasp_sphere(hand_, diameter, gcp); });
+  const double cylinders = largest_always_closed(d, c), spheres = largest_always_closed(d, s);
+  std::printf("gcp frame: every grasp closes on cylinders up to %.3f, spheres up to %.3f\n", cylinders, spheres);
+  EXPECT_NEAR(std::min(cylinders, spheres), hand_.description().gcp_largest_ball_diameter, 1e-9);
+  // Wider than the palm normal's ball: the thumb no longer lands first.
+  EXPECT_GT(hand_.description().gcp_largest_ball_diameter, hand_.description().largest_ball_diameter);
 }
 
 }  // namespace

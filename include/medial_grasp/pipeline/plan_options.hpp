@@ -90,7 +90,8 @@ struct PlanOptions {
   /// Hand frame moved along the approach direction (§III): the palm normal and palm centre
   /// (Berenson et al.'s reading, the default) or the hand model's grasp centre point frame (the
   /// public ARMAR-III model's own: axis 45 degrees between palm normal and fingers, origin between
-  /// thumb and fingers). Applies to every planner alike.
+  /// thumb and fingers). Applies to every planner alike; heuristic 7 (medial and grid planners)
+  /// uses the largest ball measured under it (HandDescription::largest_ball_diameter_for).
   ApproachConvention approach_axis = ApproachConvention::kPalmNormal;
   /// Worker threads for the evaluation; 0: every core.
   int jobs = 0;

@@ -8,6 +8,7 @@
 
 #include "medial_grasp/interfaces/hand_spec.hpp"
 #include "medial_grasp/interfaces/status.hpp"
+#include "medial_grasp/sim/approach_convention.hpp"
 
 namespace medial_grasp {
 
@@ -71,8 +72,13 @@ struct HandDescription {
   /// Unit approach axis of the alternative convention (the public model's grasp centre point z axis);
   /// equal to palm_normal_H when the file gives none.
   Eigen::Vector3d gcp_approach_axis_H = Eigen::Vector3d(-1.0, 0.0, 0.0);
-  /// Diameter of the largest ball the hand encloses [m] (paper §II-D, heuristic 7).
+  /// Diameter of the largest ball the hand encloses [m] (paper §II-D, heuristic 7), measured with
+  /// the palm normal along the approach (ApproachConvention::kPalmNormal).
   double largest_ball_diameter = 0.10;
+  /// The same diameter measured with the grasp centre point frame moved along the approach
+  /// (ApproachConvention::kGraspCenterPoint) [m]; equal to largest_ball_diameter when the file gives
+  /// none (optional field `gcp_largest_ball_diameter`).
+  double gcp_largest_ball_diameter = 0.10;
   /// Largest opening between thumb and fingers [m].
   double aperture = 0.0;
   /// Preshape used when a candidate does not name another.
@@ -85,7 +91,11 @@ struct HandDescription {
   std::vector<HandActuator> actuators;
 
   /// The HandSpec the medial package reads (name, preshapes, palm frame facts, ball, aperture).
-  HandSpec to_hand_spec() const;
+  /// Its largest_ball_diameter is the one measured under `convention`, the evaluator's, so that
+  /// heuristic 7 asks what this hand, moved this way, can grasp.
+  HandSpec to_hand_spec(ApproachConvention convention = ApproachConvention::kPalmNormal) const;
+  /// largest_ball_diameter or gcp_largest_ball_diameter, by convention [m].
+  double largest_ball_diameter_for(ApproachConvention convention) const;
   /// The preshape with this name, or nullptr.
   const HandPreshape* find_preshape(const std::string& preshape) const;
 };

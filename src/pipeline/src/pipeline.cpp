@@ -453,6 +453,8 @@ Status candidate_stage(const PlanOptions& options, const LoadedPlan& loaded, con
   const HandModel& hand = loaded.hand;
   const std::vector<double>& d_back = loaded.d_back;
   const std::vector<double>& handle_d_back = loaded.handle_d_back;
+  // Heuristic 7's ball is the one this hand grasps when moved the evaluator's way.
+  const HandSpec spec = hand.description().to_hand_spec(options.approach_axis);
   if (options.planner == PlannerKind::kMedial) {
     if (analysis == nullptr) throw std::invalid_argument("candidate_stage: the medial planner needs the slices");
     CandidateGeneratorOptions go;
@@ -462,9 +464,9 @@ Status candidate_stage(const PlanOptions& options, const LoadedPlan& loaded, con
       go.handle_box_min = in.paper.handle_box_min;
       go.handle_box_max = in.paper.handle_box_max;
     }
-    *set = generate_candidates(axis, *analysis, hand.spec(), &*in.query, go);
+    *set = generate_candidates(axis, *analysis, spec, &*in.query, go);
   } else {
-    Status s = detail::other_planner_candidates(options, axis, hand.spec(), *in.query, loaded.baseline_spacing, d_back, set);
+    Status s = detail::other_planner_candidates(options, axis, spec, *in.query, loaded.baseline_spacing, d_back, set);
     if (!s.ok()) return s;
   }
   if (!set->status.ok()) return Status(set->status.code(), "candidates for '" + options.object + "': " + set->status.message());

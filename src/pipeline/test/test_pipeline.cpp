@@ -38,6 +38,22 @@ TEST(Pipeline, ResultsDoNotDependOnTheThreadCount) {
   for (std::size_t i = 0; i < one.grasps.size(); ++i) EXPECT_EQ(one.grasps[i].id, static_cast<std::int64_t>(i));
 }
 
+TEST(Pipeline, SizeFilterUsesTheBallOfTheApproachAxis) {
+  // The pitcher's 10.5 cm body is wider than the 0.10 m ball the hand grasps with the palm normal
+  // along the approach but narrower than the 0.118 m it grasps with the gcp frame (heuristic 7).
+  mg::PlanOptions o;
+  o.object = "pitcher";
+  o.resolution = 0.02;
+  o.jobs = 1;
+  mg::PlanResult palm, gcp;
+  ASSERT_TRUE(mg::plan(o, &palm).ok());
+  o.approach_axis = mg::ApproachConvention::kGraspCenterPoint;
+  ASSERT_TRUE(mg::plan(o, &gcp).ok());
+  EXPECT_EQ(palm.counts.generated, gcp.counts.generated);
+  EXPECT_LT(gcp.counts.filtered_by_size, palm.counts.filtered_by_size);
+  EXPECT_EQ(gcp.counts.candidates, gcp.counts.generated - gcp.counts.filtered_by_size);
+}
+
 TEST(Pipeline, ProgressReportsEveryStageInOrder) {
   mg::PlanOptions o;
   o.object = "salt_can";
