@@ -163,6 +163,10 @@ class Generator {
     for (double r : rolls) emit(approach, target, width_point, r, preshape_, h, s, clusters);
   }
 
+  /// Whether an approach of heuristics 1 and 2 gets the cross roll (tilted: towards a vertex of an
+  /// adjacent plane).
+  bool cross_for(bool tilted) const { return o_.cross_rolls && (!tilted || o_.cross_rolls_on_tilted); }
+
   Eigen::Vector3d wrap_finger(const Eigen::Vector3d& structure_axis,
                               const Eigen::Vector3d& approach) const {
     Eigen::Vector3d f = structure_axis.cross(approach.normalized());
@@ -219,9 +223,10 @@ class Generator {
     }
     (void)c_index;
     for (const auto* list : {&a1, &a2}) {
-      for (const auto& [approach, target] : *list) {
-        emit_rolls(approach, target, target, wrap_finger(frame_.axis, approach), o_.cross_rolls, h,
-                   s, clusters);
+      for (std::size_t k = 0; k < list->size(); ++k) {
+        const auto& [approach, target] = (*list)[k];
+        emit_rolls(approach, target, target, wrap_finger(frame_.axis, approach), cross_for(k > 0),
+                   h, s, clusters);
       }
     }
   }
@@ -309,7 +314,7 @@ class Generator {
       const Eigen::Vector3d target = at(s, e);
       for (const auto& [n, center] : centers) {
         const Eigen::Vector3d approach = at(n, center) - target;
-        emit_rolls(approach, target, target, wrap_finger(frame_.axis, approach), o_.cross_rolls,
+        emit_rolls(approach, target, target, wrap_finger(frame_.axis, approach), cross_for(n != s),
                    Heuristic::kStar, s, {c});
       }
     }

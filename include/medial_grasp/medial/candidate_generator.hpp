@@ -76,6 +76,14 @@ struct CandidateGeneratorOptions {
   /// Heuristics 1 and 2 also emit the roll a quarter turn from the wrapping roll (fingers along the
   /// slicing axis), so the hand may wrap either extent of a box's cross-section.
   bool cross_rolls = true;
+  /// Whether the tilted approaches of heuristics 1 and 2 (towards the branching vertices of
+  /// adjacent planes) get the cross roll too. Off by default: a tilted approach is there "to make
+  /// our hand better conform to the surface of the object" (§II-D.1, Fig. 2f-g), with the roll
+  /// chosen from the same vertices so that the fingers wrap around, i.e. the wrapping roll. The
+  /// cross roll closes the hand in the tilt's own plane, across the slicing axis at the tilt angle,
+  /// where the contact normals lie outside mu = 0.5 friction cones (measured 2026-12-22 with the gcp
+  /// frame: 0-3 % force closure on the prismatic box, bread box, detergent and spray).
+  bool cross_rolls_on_tilted = false;
 
   /// Heuristic 2: a three-spike star is symmetric about a spike when the two other spikes make
   /// angles with it that differ by less than this and their lengths differ by less than

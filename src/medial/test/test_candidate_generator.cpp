@@ -98,12 +98,12 @@ TEST(CandidateGenerator, PreferenceDirectionOnALongBox) {
     EXPECT_EQ(s.clusters[0].structure, SliceStructure::kPreferenceDirection);
   }
   const CandidateSet set = generate_candidates(axis, analysis, hand(), &query, one_roll());
-  // 7 slices, 2 approaches each plus 2 tilted ones per matched neighbour plane (22 pairs),
-  // 4 rolls (wrap, cross, both flipped), 2 d_back values.
-  EXPECT_EQ(set.generated, 2u * (7 + 22) * 4 * 2);
-  EXPECT_EQ(set.filtered_by_size, set.generated / 2);
-  EXPECT_EQ(count(set, Heuristic::kPreferenceDirection), set.generated / 2);
-  EXPECT_EQ(set.candidates.size(), set.generated / 2);
+  // 7 slices, 2 approaches each with 4 rolls (wrap, cross, both flipped), plus 2 tilted ones per
+  // matched neighbour plane (22 pairs) with the wrapping roll and its flip; 2 d_back values.
+  EXPECT_EQ(set.generated, 2u * (7 * 4 + 22 * 2) * 2);
+  EXPECT_EQ(set.filtered_by_size, 2u * 7 * 2 * 2);  // the in-plane cross rolls
+  EXPECT_EQ(count(set, Heuristic::kPreferenceDirection), 2u * (7 + 22) * 2 * 2);
+  EXPECT_EQ(set.candidates.size(), set.generated - set.filtered_by_size);
   expect_dense_ids(set);
   expect_pointing_at_object(set, Heuristic::kPreferenceDirection, axis, query);
   bool plus_x = false, minus_x = false;
@@ -116,6 +116,26 @@ TEST(CandidateGenerator, PreferenceDirectionOnALongBox) {
     EXPECT_EQ(c.preshape, "parallel");
   }
   EXPECT_TRUE(plus_x && minus_x);
+}
+
+TEST(CandidateGenerator, TiltedApproachesGetTheCrossRollOnlyWhenAsked) {
+  // Same box; with cross_rolls_on_tilted the 22 tilted pairs get the cross roll and its flip too,
+  // and heuristic 7 drops them (they would close the hand across the 12 cm height at the tilt).
+  const MeshQuery query(ts::box(0.16, 0.06, 0.0, 0.12));
+  MedialAxis axis;
+  for (int k = 3; k <= 9; ++k) ts::add_rectangle_slice(&axis, 0.16, 0.06, 0.01 * k, kStep);
+  const SliceAnalysis analysis = analyze_slices(axis, slicing());
+  CandidateGeneratorOptions o = one_roll();
+  const CandidateSet without = generate_candidates(axis, analysis, hand(), &query, o);
+  o.cross_rolls_on_tilted = true;
+  const CandidateSet with = generate_candidates(axis, analysis, hand(), &query, o);
+  EXPECT_EQ(with.generated, without.generated + 2u * 22 * 2 * 2);
+  EXPECT_EQ(with.candidates.size(), without.candidates.size());
+  for (const auto& c : without.candidates) {
+    if (std::abs(c.approach_O.z()) < 1e-9) continue;
+    // Tilted: the fingers stay horizontal, wrapping the 6 cm width.
+    EXPECT_LT(std::abs(finger_direction(c.approach_O, c.roll).z()), 1e-9);
+  }
 }
 
 std::vector<Eigen::Vector2d> triangle(double side) {
@@ -153,8 +173,9 @@ TEST(CandidateGenerator, StarOnATriangularPrism) {
   }
   const CandidateSet set = generate_candidates(axis, analysis, hand(), &query, one_roll());
   // Equilateral: symmetric about all three spikes, so one approach per spike (not the exception).
-  // 4 slices x 3 spikes x (1 + matched neighbours: 2, 3, 3, 2 -> 10 / 4 slices) x 4 rolls x 2.
-  EXPECT_EQ(count(set, Heuristic::kStar), (4u + 10u) * 3 * 4 * 2);
+  // 4 slices x 3 spikes x (1 in-plane approach x 4 rolls + matched neighbours: 2, 3, 3, 2 -> 10
+  // tilted approaches / 4 slices x 2 wrapping rolls) x 2 d_back.
+  EXPECT_EQ(count(set, Heuristic::kStar), (4u * 4 + 10u * 2) * 3 * 2);
   EXPECT_EQ(set.filtered_by_size, 0u);
   expect_pointing_at_object(set, Heuristic::kStar, axis, query);
   std::set<long> azimuths;
