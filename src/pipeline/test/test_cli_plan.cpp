@@ -75,8 +75,9 @@ TEST_F(CliPlan, ApproachAxisOption) {
   const Json gcp = load_json(dir_ / "gcp.json"), palm = load_json(dir_ / "palm.json");
   EXPECT_EQ(gcp["approach_axis"], "gcp");
   EXPECT_EQ(palm["approach_axis"], "palm_normal");
+  // The counts may differ: heuristic 7 compares with the ball measured under each convention.
   ASSERT_GT(gcp["grasps"].size(), 0u);
-  ASSERT_EQ(gcp["grasps"].size(), palm["grasps"].size());
+  ASSERT_GT(palm["grasps"].size(), 0u);
   const Eigen::Vector3d a_gcp(-std::sqrt(0.5), 0.0, std::sqrt(0.5)), a_palm(-1.0, 0.0, 0.0);
   auto axis_error = [](const Json& g, const Eigen::Vector3d& a_H) {
     const auto& q = g["hand_pose"]["quaternion_wxyz"];
@@ -85,10 +86,8 @@ TEST_F(CliPlan, ApproachAxisOption) {
                              g["approach"][2].get<double>());
     return (R * a_H - Pd.normalized()).norm();
   };
-  for (std::size_t i = 0; i < gcp["grasps"].size(); ++i) {
-    EXPECT_LT(axis_error(gcp["grasps"][i], a_gcp), 1e-6) << i;
-    EXPECT_LT(axis_error(palm["grasps"][i], a_palm), 1e-6) << i;
-  }
+  for (std::size_t i = 0; i < gcp["grasps"].size(); ++i) EXPECT_LT(axis_error(gcp["grasps"][i], a_gcp), 1e-6) << i;
+  for (std::size_t i = 0; i < palm["grasps"].size(); ++i) EXPECT_LT(axis_error(palm["grasps"][i], a_palm), 1e-6) << i;
 }
 
 TEST_F(CliPlan, SameSeedSameResultWhateverTheThreadCount) {
