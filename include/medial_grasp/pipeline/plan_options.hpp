@@ -21,6 +21,9 @@ const char* planner_kind_name(PlannerKind kind);
 /// Parses a planner name; false when unknown.
 bool parse_planner_kind(const std::string& name, PlannerKind* kind);
 
+/// Default PlanOptions::map_smoothing: Taubin passes over an occupancy map's voxel boundary.
+inline constexpr int kDefaultMapSmoothing = 30;
+
 /// Every parameter of one plan, with the paper's defaults. Lengths in metres after the unit scale.
 /// Optional fields left empty take the built-in object's paper setting or the derived default
 /// given in their comment.
@@ -82,6 +85,13 @@ struct PlanOptions {
   int depth_views = 0;
   /// Leaf size of that scan's OcTree [m] (OctoMap's usual 5 mm).
   double depth_voxel = 0.005;
+  /// Taubin lambda|mu smoothing passes (lambda 0.33, mu -0.34) applied to the boundary of the
+  /// occupied voxels of an OctoMap input or a --views scan before anything samples or queries it.
+  /// With k > 0 the smoothed boundary is the object's surface: sampled by ray casting as a mesh is
+  /// (§II-A), measured by heuristic 7, cast at by the baseline and, for OctoMap input, collided
+  /// with. 0: the voxel staircase itself, sampled by sample_occupancy with voxel-face normals, whose
+  /// medial axis is a cloud rather than a skeleton. Range [0, 1000].
+  int map_smoothing = kDefaultMapSmoothing;
   // --- §III evaluation ----------------------------------------------------------------------
   /// Coulomb friction coefficient mu (paper: 0.5).
   double friction = 0.5;

@@ -91,6 +91,10 @@ void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
         ->capture_default_str();
   }
   app->add_option("--scan-voxel", o.depth_voxel, "OcTree leaf size of the --views scans [m]")->capture_default_str();
+  app->add_option("--map-smoothing", o.map_smoothing,
+                  "Taubin smoothing passes over the voxel boundary of an OctoMap or --views scan (0: sample the "
+                  "voxel staircase)")
+      ->capture_default_str();
   app->add_option("--hand", o.hand_urdf, "Hand URDF with companion file (default: ARMAR-III right hand)");
   app->add_flag("--left", o.left_hand, "Use the left hand (mirror image)");
   app->add_option("--friction", o.friction, "Coulomb friction coefficient mu (paper: 0.5)")->capture_default_str();

@@ -223,6 +223,8 @@ void RequestCommand::setup(CLI::App* app) {
   app->add_option("--baseline-spacing", baseline_spacing, "Ray spacing of the surface-normal baseline [m]");
   app->add_flag("--no-jitter", no_jitter, "Exactly regular sampling grid");
   app->add_option("--opening", options.opening, "Inner-cylinder rays: auto|on|off")->capture_default_str();
+  app->add_option("--map-smoothing", options.map_smoothing, "Taubin passes over an OctoMap's voxel boundary")
+      ->capture_default_str();
   app->add_option("--seed", options.seed, "Seed of every random generator")->capture_default_str();
   app->add_flag("--quiet,-q", quiet, "No summary on stdout");
   app->add_option("--security", security, "DDS-Security: off|enforce (default: MEDIAL_GRASP_SECURITY, else off)");

@@ -104,13 +104,14 @@ bool is_octomap_path(const std::string& path) {
 
 using detail::Input;
 
-// The object as an occupancy map gives it: the map, and the boundary of its occupied voxels as
-// the mesh (collision and ray queries), in the map's frame.
-Status input_from_map(OccupancyMap&& map, const std::string& name, Input* in) {
+// The object as an occupancy map gives it: the map, and the boundary of its occupied voxels
+// (Taubin-smoothed `smoothing` times) as the mesh (collision and ray queries), in the map's frame.
+Status input_from_map(OccupancyMap&& map, const std::string& name, int smoothing, Input* in) {
   if (map.occupied_leaf_count() == 0) return invalid("OctoMap '" + name + "' has no occupied voxel");
   std::vector<Eigen::Vector3d> points;
   std::vector<std::vector<std::size_t>> polygons;
   detail::voxel_boundary_soup(map.occupied_voxel_centers(), map.resolution(), &points, &polygons);
+  detail::taubin_smooth(polygons, smoothing, &points);
   LoadOptions load;
   load.place_on_support_plane = false;  // Samples of the map are in the file's frame.
   in->report = MeshReport();
@@ -138,7 +139,7 @@ Status scan_stage(const PlanOptions& options, Input* in, TriangleMesh* truth, Ob
     return invalid(std::string("--views: ") + e.what());
   }
   *truth = std::move(in->mesh);
-  Status s = input_from_map(std::move(map), options.object, in);
+  Status s = input_from_map(std::move(map), options.object, options.map_smoothing, in);
   if (!s.ok()) return s;
   std::ostringstream w;
   w << "planned on a simulated depth scan from " << options.depth_views << " view(s) (" << points << " points, "
@@ -168,7 +169,7 @@ Status load_input(const PlanOptions& options, const detail::InlineObject* inline
     Status s = inline_map ? OccupancyMap::from_blob(*inline_object->octomap, options.object, &map)
                           : OccupancyMap::load(options.object, &map);
     if (!s.ok()) return s;
-    s = input_from_map(std::move(map), options.object, in);
+    s = input_from_map(std::move(map), options.object, options.map_smoothing, in);
     if (!s.ok()) return s;
     info->name = fs::path(options.object).stem().string();
     info->warnings = in->report.warnings;
@@ -237,6 +238,7 @@ void record_params(const PlanOptions& o, double rho, double baseline_spacing, co
     r->params["depth_views"] = o.depth_views;
     r->params["depth_voxel"] = o.depth_voxel;
   }
+  r->params["map_smoothing"] = o.map_smoothing;
   r->param_lists = {{"d_back", d_back}};
   if (!handle_d_back.empty()) r->param_lists["handle_d_back"] = handle_d_back;
 }
@@ -389,7 +391,8 @@ Status sampling_stage(const PlanOptions& options, const LoadedPlan& loaded, Surf
       so.seed = options.seed;
       so.inner_cylinder = options.opening == "on" ? InnerCylinderMode::kOn
                           : options.opening == "off" ? InnerCylinderMode::kOff : InnerCylinderMode::kAuto;
-      *samples = in.map ? sample_occupancy(*in.map, so) : sample_surface(*in.query, so);
+      // A smoothed map boundary is sampled as a mesh is; the staircase by walking the map's cells.
+      *samples = in.map && options.map_smoothing == 0 ? sample_occupancy(*in.map, so) : sample_surface(*in.query, so);
     } else {
       *samples = SurfaceSamples();
       set_object_properties(in.mesh, samples);
@@ -648,6 +651,9 @@ Status validate_plan_options(const PlanOptions& o) {
   if (o.top < 0) return invalid("--top: must not be negative, got " + std::to_string(o.top));
   if (o.robust_samples < 0 || o.robust_samples > 10000) return invalid("--robust-samples: must be in [0, 10000], got " + std::to_string(o.robust_samples));
   if (o.depth_views < 0 || o.depth_views > 1000) return invalid("--views: must be in [0, 1000], got " + std::to_string(o.depth_views));
+  if (o.map_smoothing < 0 || o.map_smoothing > 1000) {
+    return invalid("--map-smoothing: must be in [0, 1000], got " + std::to_string(o.map_smoothing));
+  }
   if (!(std::isfinite(o.depth_voxel) && o.depth_voxel >= 1e-4 && o.depth_voxel <= 0.1)) {
     return invalid("--scan-voxel: must be in [0.0001, 0.1] m, got " + num(o.depth_voxel));
   }

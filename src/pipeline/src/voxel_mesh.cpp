@@ -61,5 +61,43 @@ void voxel_boundary_soup(const std::vector<Eigen::Vector3d>& centers, double vox
   }
 }
 
+void taubin_smooth(const std::vector<std::vector<std::size_t>>& polygons, int passes,
+                   std::vector<Eigen::Vector3d>* points) {
+  if (passes < 0) throw std::invalid_argument("taubin_smooth: passes " + std::to_string(passes));
+  if (passes == 0) return;
+  constexpr double kLambda = 0.33, kMu = -0.34;
+  for (const auto& f : polygons) {
+    for (std::size_t v : f) {
+      if (v >= points->size()) throw std::invalid_argument("taubin_smooth: vertex index " + std::to_string(v));
+    }
+  }
+  std::vector<std::set<std::size_t>> neighbours(points->size());
+  for (const auto& f : polygons) {
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const std::size_t a = f[i], b = f[(i + 1) % f.size()];
+      neighbours[a].insert(b);
+      neighbours[b].insert(a);
+    }
+  }
+  std::vector<Eigen::Vector3d> next(points->size());
+  auto step = [&](double factor) {
+    for (std::size_t i = 0; i < points->size(); ++i) {
+      if (neighbours[i].empty()) {
+        next[i] = (*points)[i];
+        continue;
+      }
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (std::size_t j : neighbours[i]) mean += (*points)[j];
+      mean /= static_cast<double>(neighbours[i].size());
+      next[i] = (*points)[i] + factor * (mean - (*points)[i]);
+    }
+    points->swap(next);
+  };
+  for (int k = 0; k < passes; ++k) {
+    step(kLambda);
+    step(kMu);
+  }
+}
+
 }  // namespace detail
 }  // namespace medial_grasp

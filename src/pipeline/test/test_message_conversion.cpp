@@ -246,6 +246,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   r.options.jitter = false;
   r.options.cone_edges = 6;
   r.options.approach_axis = mg::ApproachConvention::kGraspCenterPoint;
+  r.options.map_smoothing = 7;
   msg::ObjectRequest m;
   ASSERT_TRUE(mg::request_to_message(r, &m).ok());
   EXPECT_EQ(m.source_kind(), msg::ObjectRequest_Constants::SOURCE_BUILTIN);
@@ -262,6 +263,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   EXPECT_FALSE(back.options.jitter);
   EXPECT_EQ(back.options.cone_edges, 6);
   EXPECT_EQ(back.options.approach_axis, mg::ApproachConvention::kGraspCenterPoint);
+  EXPECT_EQ(back.options.map_smoothing, 7);
   EXPECT_FALSE(back.options.d_thresh.has_value());
 }
 

@@ -1,5 +1,8 @@
 // The pipeline API: determinism across thread counts, cancellation, time budget, progress, option
 // validation and OctoMap input.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
@@ -110,6 +113,7 @@ TEST(Pipeline, BadOptionsNameTheOption) {
       {[](mg::PlanOptions* o) { o->up = "q"; }, "--up"},
       {[](mg::PlanOptions* o) { o->d_back = {0.0, -0.1}; }, "--d-back"},
       {[](mg::PlanOptions* o) { o->unit_scale = 0.0; }, "--units"},
+      {[](mg::PlanOptions* o) { o->map_smoothing = -1; }, "--map-smoothing"},
   };
   for (const Case& c : cases) {
     mg::PlanOptions o;
@@ -141,6 +145,66 @@ TEST(VoxelMesh, BoundaryOfTwoVoxelsIsAClosedBox) {
   ASSERT_TRUE(mg::mesh_from_soup(points, polygons, lo, "voxels", &mesh, &report).ok());
   EXPECT_TRUE(report.closed);
   EXPECT_NEAR(report.signed_volume, 2e-6, 1e-12);  // outward winding
+}
+
+/// Boundary of the 5 mm voxels whose centres lie inside a 5 cm sphere at the origin.
+void voxel_sphere(std::vector<Eigen::Vector3d>* points, std::vector<std::vector<std::size_t>>* polygons) {
+  const double voxel = 0.005, r = 0.05;
+  std::vector<Eigen::Vector3d> centers;
+  for (int i = -12; i < 12; ++i) {
+    for (int j = -12; j < 12; ++j) {
+      for (int k = -12; k < 12; ++k) {
+        const Eigen::Vector3d c = voxel * (Eigen::Vector3d(i, j, k) + Eigen::Vector3d::Constant(0.5));
+        if (c.norm() < r) centers.push_back(c);
+      }
+    }
+  }
+  mg::detail::voxel_boundary_soup(centers, voxel, points, polygons);
+}
+
+/// Mean angle [deg] between the face normals and the sphere's radial direction at the face centre.
+double mean_normal_error_deg(const std::vector<Eigen::Vector3d>& p, const std::vector<std::vector<std::size_t>>& f) {
+  double sum = 0.0;
+  for (const auto& t : f) {
+    const Eigen::Vector3d n = (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).normalized();
+    const Eigen::Vector3d c = (p[t[0]] + p[t[1]] + p[t[2]]) / 3.0;
+    sum += std::acos(std::clamp(n.dot(c.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
+  }
+  return sum / static_cast<double>(f.size());
+}
+
+double rms_radius_error(const std::vector<Eigen::Vector3d>& p, double r) {
+  double sum = 0.0;
+  for (const auto& v : p) sum += (v.norm() - r) * (v.norm() - r);
+  return std::sqrt(sum / static_cast<double>(p.size()));
+}
+
+TEST(VoxelMesh, TaubinSmoothingTurnsTheStaircaseNormalsTowardsTheSurfaces) {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  voxel_sphere(&points, &polygons);
+  const double before = mean_normal_error_deg(points, polygons);
+  const double radius_before = rms_radius_error(points, 0.05);
+  mg::detail::taubin_smooth(polygons, mg::kDefaultMapSmoothing, &points);
+  const double after = mean_normal_error_deg(points, polygons);
+  std::printf("mean normal error %.1f -> %.1f deg, RMS radius error %.2f -> %.2f mm\n", before, after,
+              1e3 * radius_before, 1e3 * rms_radius_error(points, 0.05));
+  // Measured 2026-12-22: 45.0 -> 8.4 degrees; RMS radius error 2.20 -> 0.62 mm.
+  EXPECT_GT(before, 30.0);
+  EXPECT_LT(after, 15.0);
+  // Taubin's mu step undoes the shrinking: the surface moves closer to the sphere, not inwards.
+  EXPECT_LT(rms_radius_error(points, 0.05), 0.5 * radius_before);
+}
+
+TEST(VoxelMesh, TaubinSmoothingZeroPassesAndBadInput) {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  voxel_sphere(&points, &polygons);
+  const std::vector<Eigen::Vector3d> original = points;
+  mg::detail::taubin_smooth(polygons, 0, &points);
+  EXPECT_EQ(points, original);
+  EXPECT_THROW(mg::detail::taubin_smooth(polygons, -1, &points), std::invalid_argument);
+  EXPECT_THROW(mg::detail::taubin_smooth({{0, 1, points.size()}}, 1, &points), std::invalid_argument);
 }
 
 TEST(Pipeline, PlansOnAnOctoMap) {

@@ -274,6 +274,7 @@ Status request_to_message(const PlanRequest& request, msg::ObjectRequest* out) {
   params.emplace_back("friction", number(o.friction));
   params.emplace_back("cone_edges", std::to_string(o.cone_edges));
   params.emplace_back("approach_axis", approach_convention_name(o.approach_axis));
+  params.emplace_back("map_smoothing", std::to_string(o.map_smoothing));
   params.emplace_back("robust_samples", std::to_string(o.robust_samples));
   params.emplace_back("seed", std::to_string(o.seed));
   for (const std::string& w : request.warnings) params.emplace_back("object_warning", w);
@@ -383,6 +384,7 @@ Status request_from_message(const msg::ObjectRequest& in, PlanRequest* out) {
     else if (name == "friction") ok = dbl(&o.friction);
     else if (name == "approach_axis") ok = parse_approach_convention(value, &o.approach_axis);
     else if (name == "rolls") { ok = parse_int(value, 1, 360, &i); o.rolls = static_cast<int>(i); }
+    else if (name == "map_smoothing") { ok = parse_int(value, 0, 1000, &i); o.map_smoothing = static_cast<int>(i); }
     else if (name == "cone_edges") { ok = parse_int(value, 3, 64, &i); o.cone_edges = static_cast<int>(i); }
     else if (name == "robust_samples") { ok = parse_int(value, 0, 10000, &i); o.robust_samples = static_cast<int>(i); }
     else if (name == "seed") {
