@@ -104,6 +104,27 @@ double median_force_closure_epsilon(const std::vector<GraspRecord>& grasps);
 double median_fc_ratio(const std::vector<TableRow>& rows, const std::string& planner,
                        const std::string& reference, int views = 0);
 
+/// Issue 10's per-object Table I goals for one object planned on the model (views 0): the medial
+/// planner against the paper's own numbers.
+struct TableGoal {
+  std::string object;
+  /// Medial FC % at least the paper's.
+  bool fc_percent = false;
+  /// FC %(medial) / FC %(baseline) at least the paper's ratio (infinite when our baseline finds
+  /// none and the medial planner some).
+  bool ratio = false;
+  /// Medial candidates within 0.5-2x of the paper's.
+  bool count = false;
+  /// |FC %(baseline) - the paper's baseline FC %| [percentage points]: how comparable our
+  /// evaluator is to the paper's.
+  double baseline_difference = 0.0;
+};
+
+/// One TableGoal per object that has ok rows for `medial` and `baseline` planned on the model and
+/// paper numbers for both; in row order. Empty when there is none.
+std::vector<TableGoal> table_goals(const std::vector<TableRow>& rows, const std::string& medial = "medial",
+                                   const std::string& baseline = "surface-normal");
+
 /// The table as Markdown (paper numbers side by side) and as CSV with a header line.
 /// `approach_axis` (approach_convention_name of TableOptions::plan) is stated under the title.
 std::string table_markdown(const std::vector<TableRow>& rows, const std::string& approach_axis = "palm_normal");

@@ -119,6 +119,35 @@ double median_fc_ratio(const std::vector<TableRow>& rows, const std::string& pla
   return n % 2 == 1 ? ratios[n / 2] : 0.5 * (ratios[n / 2 - 1] + ratios[n / 2]);
 }
 
+std::vector<TableGoal> table_goals(const std::vector<TableRow>& rows, const std::string& medial,
+                                   const std::string& baseline) {
+  std::vector<TableGoal> goals;
+  for (const TableRow& m : rows) {
+    if (m.planner != medial || m.views != 0 || m.status != "ok" || m.paper_fc_percent < 0.0 ||
+        m.paper_candidates <= 0.0) {
+      continue;
+    }
+    for (const TableRow& b : rows) {
+      if (b.object != m.object || b.planner != baseline || b.views != 0 || b.status != "ok" ||
+          b.paper_fc_percent <= 0.0) {
+        continue;
+      }
+      TableGoal g;
+      g.object = m.object;
+      g.fc_percent = m.fc_percent >= m.paper_fc_percent;
+      const double ours = b.fc_percent > 0.0 ? m.fc_percent / b.fc_percent
+                          : m.fc_percent > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
+      g.ratio = ours >= m.paper_fc_percent / b.paper_fc_percent;
+      const double count = static_cast<double>(m.candidates) / m.paper_candidates;
+      g.count = count >= 0.5 && count <= 2.0;
+      g.baseline_difference = std::abs(b.fc_percent - b.paper_fc_percent);
+      goals.push_back(g);
+      break;
+    }
+  }
+  return goals;
+}
+
 Status run_table(const TableOptions& options, std::vector<TableRow>* rows,
                  const ProgressCallback& progress, const CancellationToken* cancel) {
   rows->clear();
@@ -266,6 +295,27 @@ std::string table_markdown(const std::vector<TableRow>& rows, const std::string&
       out << "- " << p << (v == 0 ? std::string(", on the model") : ", " + std::to_string(v) + (v == 1 ? " view" : " views")) << ": "
           << (std::isinf(ratio) ? std::string("inf") : fixed(ratio, 2)) << "\n";
     }
+  }
+  const std::vector<TableGoal> goals = table_goals(rows);
+  if (!goals.empty()) {
+    out << "\n## Table I goals\n\n"
+        << "Per paper object (issue 10): medial FC % at least the paper's, FC %(medial) / FC %(baseline) at\n"
+        << "least the paper's ratio, medial candidates within 0.5-2x of the paper's; and how far our\n"
+        << "baseline's FC % is from the paper's baseline column.\n\n"
+        << "| object | FC % | ratio | count | baseline off by [points] |\n|---|---|---|---|---:|\n";
+    int met = 0, within = 0;
+    double difference = 0.0;
+    auto mark = [](bool ok) { return ok ? "met" : "-"; };
+    for (const TableGoal& g : goals) {
+      met += g.fc_percent + g.ratio + g.count;
+      within += g.baseline_difference <= 10.0;
+      difference += g.baseline_difference;
+      out << "| " << g.object << " | " << mark(g.fc_percent) << " | " << mark(g.ratio) << " | " << mark(g.count) << " | "
+          << fixed(g.baseline_difference, 1) << " |\n";
+    }
+    const std::size_t n = goals.size();
+    out << "\nGoals met: " << met << " of " << 3 * n << ". Baseline within 10 points of the paper on " << within
+        << " of " << n << " objects (mean difference " << fixed(difference / static_cast<double>(n), 1) << " points).\n";
   }
   return out.str();
 }

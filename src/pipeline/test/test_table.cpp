@@ -112,4 +112,37 @@ TEST(Table, MedianRatioPairsEachObjectWithItsBaselineRow) {
   EXPECT_NE(md.find("- medial, on the model: 3.00"), std::string::npos) << md;
 }
 
+/// A row on the model with the paper's numbers: candidates, FC %, paper candidates, paper FC %.
+mg::TableRow paper_row(const std::string& object, const std::string& planner, std::int64_t candidates,
+                       double fc, double paper_candidates, double paper_fc) {
+  mg::TableRow r = fc_row(object, planner, fc);
+  r.candidates = candidates;
+  r.paper_candidates = paper_candidates;
+  r.paper_fc_percent = paper_fc;
+  return r;
+}
+
+TEST(Table, GoalsCompareWithThePapersOwnNumbers) {
+  const std::vector<mg::TableRow> rows = {
+      // FC 90 >= 86.2; ratio 90 / 15.1 = 5.96 >= 86.2 / 15.5 = 5.56; 632 candidates = 1x; baseline off by 0.4.
+      paper_row("bread_box", "medial", 632, 90.0, 632, 86.2), paper_row("bread_box", "surface-normal", 13440, 15.1, 13440, 15.5),
+      // FC 50 < 90.7; ratio 50 / 10 = 5 >= 2.52; 300 / 1344 < 0.5; baseline off by 26.
+      paper_row("prismatic_box", "medial", 300, 50.0, 1344, 90.7), paper_row("prismatic_box", "surface-normal", 8512, 10.0, 8512, 36.0),
+      // No paper numbers for the grid planner: not a goal.
+      fc_row("prismatic_box", "grid", 99.0)};
+  const std::vector<mg::TableGoal> goals = mg::table_goals(rows);
+  ASSERT_EQ(goals.size(), 2u);
+  EXPECT_TRUE(goals[0].fc_percent && goals[0].ratio && goals[0].count);
+  EXPECT_NEAR(goals[0].baseline_difference, 0.4, 1e-9);
+  EXPECT_FALSE(goals[1].fc_percent);
+  EXPECT_TRUE(goals[1].ratio);
+  EXPECT_FALSE(goals[1].count);
+  EXPECT_NEAR(goals[1].baseline_difference, 26.0, 1e-9);
+  const std::string md = mg::table_markdown(rows);
+  EXPECT_NE(md.find("| prismatic_box | - | met | - | 26.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Goals met: 4 of 6. Baseline within 10 points of the paper on 1 of 2 objects (mean difference 13.2 points)."),
+            std::string::npos)
+      << md;
+}
+
 }  // namespace
