@@ -142,6 +142,9 @@ bool parse(const json& j, const std::string& folder, HandDescription* d, std::st
       !read_positive(j, "gcp_largest_ball_diameter", &d->gcp_largest_ball_diameter, error)) {
     return false;
   }
+  if (j.contains("thumb_side_room") && !read_positive(j, "thumb_side_room", &d->thumb_side_room, error)) {
+    return false;
+  }
   if (!read_positive(j, "aperture", &d->aperture, error) ||
       !read_string(j, "default_preshape", &d->default_preshape, error)) {
     return false;
@@ -247,6 +250,9 @@ HandSpec HandDescription::to_hand_spec(ApproachConvention convention) const {
   spec.finger_direction_H = finger_direction_H;
   spec.largest_ball_diameter = largest_ball_diameter_for(convention);
   spec.aperture = aperture;
+  // With the grasp centre point frame the thumb opens in a V towards the object, not along the
+  // approach: no room to rest objects against.
+  spec.thumb_side_room = convention == ApproachConvention::kPalmNormal ? thumb_side_room : 0.0;
   return spec;
 }
 

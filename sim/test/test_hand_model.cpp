@@ -56,6 +56,14 @@ TEST(HandModel, SpecCarriesTheBallOfTheApproachConvention) {
                    0.118);
 }
 
+TEST(HandModel, ThumbSideRoomIsPublishedWithThePalmNormalOnly) {
+  // ARMAR-III: palm centre at z = 0.12, thumb pad at z = 0.0693 (thumb_j0 = 0).
+  const HandModel model = load("armar3_hand.hand.json");
+  EXPECT_DOUBLE_EQ(model.description().to_hand_spec(ApproachConvention::kPalmNormal).thumb_side_room, 0.0507);
+  EXPECT_DOUBLE_EQ(model.description().to_hand_spec(ApproachConvention::kGraspCenterPoint).thumb_side_room, 0.0);
+  EXPECT_DOUBLE_EQ(load("parallel_gripper.hand.json").description().to_hand_spec().thumb_side_room, 0.0);
+}
+
 TEST(HandModel, GcpBallDefaultsToThePalmNormalOne) {
   const HandModel model = load("parallel_gripper.hand.json");
   EXPECT_DOUBLE_EQ(model.description().gcp_largest_ball_diameter, model.description().largest_ball_diameter);

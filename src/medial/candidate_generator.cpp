@@ -571,12 +571,37 @@ void check_generator_options(const CandidateGeneratorOptions& o) {
         ", top_rolls " + std::to_string(o.top_rolls) + ", rim_azimuths " +
         std::to_string(o.rim_azimuths) + ")");
   }
+  if (!std::isfinite(o.thumb_clearance) || o.thumb_clearance < 0.0) {
+    throw std::invalid_argument("CandidateGeneratorOptions::thumb_clearance must be finite and >= 0, got " +
+                                std::to_string(o.thumb_clearance));
+  }
   for (double d : o.d_back) {
     if (!std::isfinite(d) || d < 0.0) {
       throw std::invalid_argument("CandidateGeneratorOptions::d_back must be finite and >= 0, got " +
                                   std::to_string(d));
     }
   }
+}
+
+/// How far the object reaches from the approach line through `target` towards the thumb (along
+/// -`finger`, perpendicular to `approach`), over the depth the hand grasps: the largest
+/// (target - h) . finger over the outermost thumb-side hits h of the lines along `finger` through
+/// target + t approach, t in [-depth / 2, depth] in depth / 10 steps. 0 when every line misses;
+/// `box` bounds the mesh.
+double thumb_side_extent(const MeshQuery& mesh, const Eigen::AlignedBox3d& box, const Eigen::Vector3d& target,
+                         const Eigen::Vector3d& approach, const Eigen::Vector3d& finger, double depth) {
+  const Eigen::Vector3d d = finger.normalized();
+  const Eigen::Vector3d a = approach.normalized();
+  const double reach = box.diagonal().norm() + (target - box.center()).norm() + depth + 1e-3;
+  double extent = 0.0;
+  for (int k = -5; k <= 10; ++k) {
+    const Eigen::Vector3d through = target + (0.1 * depth * k) * a;
+    RayHit hit;
+    if (mesh.first_hit(through - reach * d, d, &hit, 2.0 * reach)) {
+      extent = std::max(extent, (target - hit.point).dot(d));
+    }
+  }
+  return extent;
 }
 
 bool in_box(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
@@ -590,6 +615,10 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
   // Deduplicate identical (Pd, Pt, Pr, Pp) from overlapping rules of the same heuristic.
   std::set<std::tuple<int, long, long, long, long, long, long, long, std::string>> seen;
   auto q = [](double v) { return std::lround(v * 1e6); };
+  Eigen::AlignedBox3d box;
+  if (mesh != nullptr) {
+    for (const auto& v : mesh->mesh().vertices) box.extend(v);
+  }
   const bool handle = !o.handle_d_back.empty() &&
                       (o.handle_box_min.array() <= o.handle_box_max.array()).all();
   for (Proto& p : protos) {
@@ -616,6 +645,12 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
         out->filtered_by_size += d_back->size();
         continue;
       }
+    }
+    if (o.rest_against_thumb && hand.thumb_side_room > 0.0 && mesh != nullptr && !p.local_width) {
+      const Eigen::Vector3d f = finger_direction(p.approach, p.roll);
+      const double reach = thumb_side_extent(*mesh, box, p.target, p.approach, f, hand.largest_ball_diameter);
+      const double shift = hand.thumb_side_room - o.thumb_clearance - reach;
+      if (shift > 0.0) p.target += shift * f;
     }
     for (double d : *d_back) {
       GraspCandidate c;

@@ -27,6 +27,12 @@ struct HandSpec {
   double largest_ball_diameter = 0.10;
   /// Largest opening between thumb and fingers [m].
   double aperture = 0.197;
+  /// Room on the thumb side of the approach line [m]: when the hand is moved palm normal first
+  /// (Berenson et al.) and its thumb then runs along the approach, the distance along
+  /// -finger_direction_H from the line the palm centre travels on to the thumb's pad. 0 when the
+  /// thumb does not run along the approach (the grasp centre point frame, or a hand without such
+  /// a thumb): heuristic 7 then leaves every target where its structure put it.
+  double thumb_side_room = 0.0;
 
   /// True when the hand offers the named preshape.
   bool has_preshape(const std::string& preshape) const {

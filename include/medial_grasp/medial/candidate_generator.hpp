@@ -15,6 +15,10 @@
 
 namespace medial_grasp {
 
+/// Default gap between the thumb's pad and an object rested against it [m]
+/// (CandidateGeneratorOptions::thumb_clearance).
+constexpr double kThumbClearance = 0.01;
+
 /// Parameters of the candidate heuristics of paper §II-D. The paper names few numbers; every
 /// unnamed one is a field here. Angles in radians, lengths in metres, "planes" count slicing planes.
 /// Frame convention of every candidate: see grasp_frame.hpp (roll 0 = fingers along object +z
@@ -33,6 +37,20 @@ struct CandidateGeneratorOptions {
   /// along the slicing axis) exceeds HandSpec::largest_ball_diameter. Needs a mesh; without one
   /// nothing is filtered.
   bool size_filter = true;
+  /// Heuristic 7, placement (issue 10): with a hand whose thumb runs along the approach
+  /// (HandSpec::thumb_side_room > 0, the palm normal convention), move the target Pt along the
+  /// finger direction so that an object narrower than that room rests `thumb_clearance` from the
+  /// thumb's pad instead of in the middle of the largest ball's room, where the curled fingertips
+  /// close in front of the thumb before it reaches the object. The object's reach towards the thumb
+  /// is measured by rays along the finger direction through Pt + t Pd, t in [-D / 2, D] in D / 10
+  /// steps (D = HandSpec::largest_ball_diameter: the depth the hand grasps). Pt moves by
+  /// thumb_side_room - thumb_clearance - reach when that is positive; wider objects and rim grasps
+  /// (local wall widths) stay. Needs a mesh, as size_filter does.
+  bool rest_against_thumb = true;
+  /// Gap left between the thumb's pad and the object it rests against [m] (>= 0, finite). 1 cm:
+  /// the middle of the plateau measured on the prismatic box (49.7-51.7 % force closure from 0.5
+  /// to 1.5 cm, 24.5 % at 0.25 cm, where the pad grazes the object on the approach).
+  double thumb_clearance = kThumbClearance;
 
   /// d_back values each (Pd, Pt, Pr, Pp) is expanded with [m] (paper §III: 0 and 2.5 cm).
   std::vector<double> d_back{0.0, 0.025};

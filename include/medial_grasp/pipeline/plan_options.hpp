@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "medial_grasp/medial/candidate_generator.hpp"
 #include "medial_grasp/medial/medial_axis.hpp"
 #include "medial_grasp/sim/approach_convention.hpp"
 
@@ -72,6 +73,13 @@ struct PlanOptions {
   // --- §II-D and §III candidates ------------------------------------------------------------
   /// Back-off distances after first contact [m]; empty: the object's paper setting, else {0, 0.025}.
   std::vector<double> d_back;
+  /// Medial planner, heuristic 7's placement: rest objects narrower than the hand's thumb-side room
+  /// against the thumb (palm normal approach only; CandidateGeneratorOptions::rest_against_thumb).
+  /// False keeps every target on its structure.
+  bool rest_against_thumb = true;
+  /// Gap between the thumb's pad and an object rested against it [m], finite and >= 0
+  /// (CandidateGeneratorOptions::thumb_clearance).
+  double thumb_clearance = kThumbClearance;
   /// Number of roll angles alpha_k = 0.125 pi k of the baseline (paper eq. 1: 8).
   int rolls = 8;
   /// Ray spacing of the surface-normal baseline [m]; empty: the paper's 0.01 (0.02 salad bowl).

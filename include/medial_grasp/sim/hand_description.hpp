@@ -81,6 +81,11 @@ struct HandDescription {
   double gcp_largest_ball_diameter = 0.10;
   /// Largest opening between thumb and fingers [m].
   double aperture = 0.0;
+  /// Optional field `thumb_side_room` [m]: with the palm normal along the approach, the distance
+  /// along -finger_direction_H from the palm centre's approach line to the pad of the default
+  /// preshape's thumb, which then runs along the approach; 0 (absent) when the hand has no such
+  /// thumb. Published as HandSpec::thumb_side_room under ApproachConvention::kPalmNormal only.
+  double thumb_side_room = 0.0;
   /// Preshape used when a candidate does not name another.
   std::string default_preshape;
   /// Preshapes in file order.

@@ -22,6 +22,13 @@ HandSpec hand() {
   return h;
 }
 
+/// The ARMAR-III companion file's thumb-side room: palm centre line (z = 0.12) to the thumb's pad.
+HandSpec hand_with_thumb_room() {
+  HandSpec h = hand();
+  h.thumb_side_room = 0.0507;
+  return h;
+}
+
 /// One wrapping roll (plus its flip), 16 azimuths around axes and rims: the counts below are
 /// written for these.
 CandidateGeneratorOptions one_roll() {
@@ -116,6 +123,75 @@ TEST(CandidateGenerator, PreferenceDirectionOnALongBox) {
     EXPECT_EQ(c.preshape, "parallel");
   }
   EXPECT_TRUE(plus_x && minus_x);
+}
+
+/// The 16 x 6 x 12 cm box of PreferenceDirectionOnALongBox.
+struct LongBox {
+  MeshQuery query{ts::box(0.16, 0.06, 0.0, 0.12)};
+  MedialAxis axis;
+  SliceAnalysis analysis;
+  LongBox() {
+    for (int k = 3; k <= 9; ++k) ts::add_rectangle_slice(&axis, 0.16, 0.06, 0.01 * k, kStep);
+    analysis = analyze_slices(axis, slicing());
+  }
+  CandidateSet candidates(const HandSpec& h, const CandidateGeneratorOptions& o) const {
+    return generate_candidates(axis, analysis, h, &query, o);
+  }
+};
+
+/// Target of `moved` minus target of `kept` along the finger direction, after checking that
+/// both sets hold the same grasps otherwise and that no target moved across the finger direction.
+std::vector<double> target_shifts(const CandidateSet& moved, const CandidateSet& kept) {
+  std::vector<double> shifts;
+  EXPECT_EQ(moved.candidates.size(), kept.candidates.size());
+  for (std::size_t i = 0; i < std::min(moved.candidates.size(), kept.candidates.size()); ++i) {
+    const GraspCandidate& m = moved.candidates[i];
+    const GraspCandidate& k = kept.candidates[i];
+    EXPECT_TRUE(m.approach_O.isApprox(k.approach_O));
+    EXPECT_DOUBLE_EQ(m.roll, k.roll);
+    const Eigen::Vector3d f = finger_direction(k.approach_O, k.roll);
+    const Eigen::Vector3d d = m.target_O - k.target_O;
+    EXPECT_LT((d - d.dot(f) * f).norm(), 1e-9) << "candidate " << i;
+    shifts.push_back(d.dot(f));
+  }
+  return shifts;
+}
+
+TEST(CandidateGenerator, NarrowObjectRestsAgainstTheThumb) {
+  // The 6 cm box reaches 3 cm towards the thumb from the approach line through its central
+  // sheet; the target moves along the finger direction by room - clearance - reach
+  // = 0.0507 - 0.01 - 0.03 m, so the box's thumb-side face lies 1 cm from the thumb's pad.
+  const LongBox box;
+  CandidateGeneratorOptions o = one_roll();
+  const CandidateSet rested = box.candidates(hand_with_thumb_room(), o);
+  o.rest_against_thumb = false;
+  const CandidateSet kept = box.candidates(hand_with_thumb_room(), o);
+  ASSERT_FALSE(kept.candidates.empty());
+  for (double shift : target_shifts(rested, kept)) EXPECT_NEAR(shift, 0.0107, 1e-9);
+}
+
+TEST(CandidateGenerator, ObjectFillingTheThumbRoomStaysOnItsStructure) {
+  // With a 2.5 cm clearance the room left (0.0257 m) is less than the box's 3 cm reach.
+  const LongBox box;
+  CandidateGeneratorOptions o = one_roll();
+  o.thumb_clearance = 0.025;
+  const CandidateSet rested = box.candidates(hand_with_thumb_room(), o);
+  o.rest_against_thumb = false;
+  const CandidateSet kept = box.candidates(hand_with_thumb_room(), o);
+  ASSERT_FALSE(kept.candidates.empty());
+  for (double shift : target_shifts(rested, kept)) EXPECT_EQ(shift, 0.0);
+}
+
+TEST(CandidateGenerator, HandWithoutThumbRoomKeepsTargets) {
+  // HandSpec::thumb_side_room 0: the grasp centre point frame, or a hand whose thumb does not run
+  // along the approach.
+  const LongBox box;
+  CandidateGeneratorOptions o = one_roll();
+  const CandidateSet rested = box.candidates(hand(), o);
+  o.rest_against_thumb = false;
+  const CandidateSet kept = box.candidates(hand(), o);
+  ASSERT_FALSE(kept.candidates.empty());
+  for (double shift : target_shifts(rested, kept)) EXPECT_EQ(shift, 0.0);
 }
 
 TEST(CandidateGenerator, BentChainIsApproachedAlongItsPrincipalAxis) {
@@ -333,6 +409,33 @@ TEST(CandidateGenerator, CirclesAndRimOnAnOpenCup) {
   EXPECT_EQ(bottom, 4u * 2 * 2 * 2);
 }
 
+TEST(CandidateGenerator, RimGraspsStayOnTheRim) {
+  // The rim wall is measured locally (its thickness), not as an object to rest against the thumb;
+  // the cup's side grasps (4 cm reach: its outer radius) do move, by 0.0507 - 0.01 - 0.04 m.
+  const MeshQuery query(cup_mesh());
+  MedialAxis axis;
+  add_cup_axis(&axis);
+  const SliceAnalysis analysis = analyze_slices(axis, slicing());
+  CandidateGeneratorOptions o = one_roll();
+  const CandidateSet rested = generate_candidates(axis, analysis, hand_with_thumb_room(), &query, o);
+  o.rest_against_thumb = false;
+  const CandidateSet kept = generate_candidates(axis, analysis, hand_with_thumb_room(), &query, o);
+  const std::vector<double> shifts = target_shifts(rested, kept);
+  std::size_t rim = 0, side = 0;
+  for (std::size_t i = 0; i < shifts.size(); ++i) {
+    const GraspCandidate& c = kept.candidates[i];
+    if (c.heuristic == Heuristic::kTopBottom && c.approach_O.z() < -0.999) {
+      ++rim;
+      EXPECT_EQ(shifts[i], 0.0) << "rim candidate " << i;
+    } else if (c.heuristic == Heuristic::kCircle) {
+      ++side;
+      EXPECT_NEAR(shifts[i], 0.0507 - 0.01 - 0.04, 1e-4) << "side candidate " << i;
+    }
+  }
+  EXPECT_EQ(rim, 16u * 2 * 2);
+  EXPECT_GT(side, 0u);
+}
+
 TEST(CandidateGenerator, RingsUseTheirFittedCentreForAxisAndWidth) {
   // A 12 cm open vessel whose ring points are denser on one side, a different side in every plane
   // (as the Voronoi vertices of real rings are): each ring's CoG is 1.3 cm off the axis. The axis
@@ -475,6 +578,11 @@ TEST(CandidateGenerator, BadOptionsAndEmptyInput) {
   EXPECT_THROW(plan_medial_grasps(empty, hand(), nullptr, p), std::invalid_argument);
   p.generation = {};
   p.generation.axis_azimuths = -1;
+  EXPECT_THROW(plan_medial_grasps(empty, hand(), nullptr, p), std::invalid_argument);
+  p.generation = {};
+  p.generation.thumb_clearance = -0.01;
+  EXPECT_THROW(plan_medial_grasps(empty, hand(), nullptr, p), std::invalid_argument);
+  p.generation.thumb_clearance = std::nan("");
   EXPECT_THROW(plan_medial_grasps(empty, hand(), nullptr, p), std::invalid_argument);
 }
 

@@ -72,6 +72,7 @@ struct PlanCli {
   std::string units = "m";
   std::vector<double> d_back;
   bool no_jitter = false;
+  bool no_thumb_rest = false;
   double resolution = 0.0, d_thresh = 0.0, d_cut = 0.0, slice_spacing = 0.0, baseline_spacing = 0.0;
   double min_object_angle_deg = medial_grasp::kSlicePlannerMinObjectAngle * 180.0 / M_PI;
   std::string approach_axis = "palm_normal";
@@ -114,6 +115,13 @@ void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
                   "paper's Tight Cocone output; the grid planner applies its own 120)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 180.0));
+  app->add_option("--thumb-clearance", o.thumb_clearance,
+                  "Medial planner, palm normal: gap between the thumb's pad and an object narrower than the "
+                  "hand's thumb-side room, which is rested against the thumb [m]")
+      ->capture_default_str();
+  app->add_flag("--no-thumb-rest", c->no_thumb_rest,
+                "Medial planner: keep every target on its structure (the palm centre's line through it), "
+                "however narrow the object");
   app->add_option("--d-back", c->d_back,
                   "Back-off distances after first contact [m] (paper: 0 0.025; pitcher handle 0.07 0.08)")
       ->delimiter(',');
@@ -154,6 +162,7 @@ std::string finish_plan_cli(PlanCli* c) {
   o.baseline_spacing = opt(c->baseline_spacing);
   o.d_back = c->d_back;
   o.jitter = !c->no_jitter;
+  o.rest_against_thumb = !c->no_thumb_rest;
   // Zero means "default" above; negative values are passed on so that validation names them.
   if (c->resolution < 0.0) o.resolution = c->resolution;
   if (c->d_thresh < 0.0) o.d_thresh = c->d_thresh;

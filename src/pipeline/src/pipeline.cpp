@@ -240,6 +240,10 @@ void record_params(const PlanOptions& o, double rho, double baseline_spacing, co
   }
   r->params["map_smoothing"] = o.map_smoothing;
   r->params["min_object_angle_deg"] = o.min_object_angle * 180.0 / M_PI;
+  if (o.planner == PlannerKind::kMedial) {
+    r->params["rest_against_thumb"] = o.rest_against_thumb ? 1.0 : 0.0;
+    r->params["thumb_clearance"] = o.thumb_clearance;
+  }
   r->param_lists = {{"d_back", d_back}};
   if (!handle_d_back.empty()) r->param_lists["handle_d_back"] = handle_d_back;
 }
@@ -463,6 +467,8 @@ Status candidate_stage(const PlanOptions& options, const LoadedPlan& loaded, con
     if (analysis == nullptr) throw std::invalid_argument("candidate_stage: the medial planner needs the slices");
     CandidateGeneratorOptions go;
     go.d_back = d_back;
+    go.rest_against_thumb = options.rest_against_thumb;
+    go.thumb_clearance = options.thumb_clearance;
     if (!handle_d_back.empty()) {
       go.handle_d_back = handle_d_back;
       go.handle_box_min = in.paper.handle_box_min;
@@ -654,6 +660,9 @@ Status validate_plan_options(const PlanOptions& o) {
   if (o.depth_views < 0 || o.depth_views > 1000) return invalid("--views: must be in [0, 1000], got " + std::to_string(o.depth_views));
   if (!(std::isfinite(o.min_object_angle) && o.min_object_angle >= 0.0 && o.min_object_angle <= M_PI)) {
     return invalid("--min-object-angle: must be in [0, 180] deg, got " + num(o.min_object_angle * 180.0 / M_PI));
+  }
+  if (!(std::isfinite(o.thumb_clearance) && o.thumb_clearance >= 0.0 && o.thumb_clearance < 1.0)) {
+    return invalid("--thumb-clearance: must be in [0, 1) m, got " + num(o.thumb_clearance));
   }
   if (o.map_smoothing < 0 || o.map_smoothing > 1000) {
     return invalid("--map-smoothing: must be in [0, 1000], got " + std::to_string(o.map_smoothing));

@@ -247,6 +247,8 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   r.options.cone_edges = 6;
   r.options.approach_axis = mg::ApproachConvention::kGraspCenterPoint;
   r.options.map_smoothing = 7;
+  r.options.rest_against_thumb = false;
+  r.options.thumb_clearance = 0.1 / 3.0;
   msg::ObjectRequest m;
   ASSERT_TRUE(mg::request_to_message(r, &m).ok());
   EXPECT_EQ(m.source_kind(), msg::ObjectRequest_Constants::SOURCE_BUILTIN);
@@ -264,6 +266,8 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   EXPECT_EQ(back.options.cone_edges, 6);
   EXPECT_EQ(back.options.approach_axis, mg::ApproachConvention::kGraspCenterPoint);
   EXPECT_EQ(back.options.map_smoothing, 7);
+  EXPECT_FALSE(back.options.rest_against_thumb);
+  EXPECT_EQ(back.options.thumb_clearance, 0.1 / 3.0);
   EXPECT_FALSE(back.options.d_thresh.has_value());
 }
 

@@ -73,6 +73,30 @@ TEST(Pipeline, ObjectAngleFloorDefaultsToARightAngleAndIsRecorded) {
   EXPECT_DOUBLE_EQ(unfiltered.params.at("min_object_angle_deg"), 0.0);
 }
 
+TEST(Pipeline, NarrowObjectsRestAgainstTheThumbByDefaultAndItIsRecorded) {
+  mg::PlanOptions o;
+  EXPECT_TRUE(o.rest_against_thumb);
+  EXPECT_DOUBLE_EQ(o.thumb_clearance, 0.01);
+  o.object = "prismatic_box";
+  o.resolution = 0.02;
+  o.jobs = 1;
+  mg::PlanResult rested, kept;
+  ASSERT_TRUE(mg::plan(o, &rested).ok());
+  o.rest_against_thumb = false;
+  ASSERT_TRUE(mg::plan(o, &kept).ok());
+  // The 4.9 cm prism is narrower than the ARMAR-III thumb-side room: its targets move.
+  ASSERT_EQ(rested.grasps.size(), kept.grasps.size());
+  ASSERT_FALSE(kept.grasps.empty());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < kept.grasps.size(); ++i) {
+    moved += (rested.grasps[i].target - kept.grasps[i].target).norm() > 1e-3;
+  }
+  EXPECT_GT(moved, kept.grasps.size() / 2);
+  EXPECT_DOUBLE_EQ(rested.params.at("rest_against_thumb"), 1.0);
+  EXPECT_DOUBLE_EQ(kept.params.at("rest_against_thumb"), 0.0);
+  EXPECT_DOUBLE_EQ(rested.params.at("thumb_clearance"), 0.01);
+}
+
 TEST(Pipeline, ProgressReportsEveryStageInOrder) {
   mg::PlanOptions o;
   o.object = "salt_can";
@@ -132,6 +156,8 @@ TEST(Pipeline, BadOptionsNameTheOption) {
       {[](mg::PlanOptions* o) { o->map_smoothing = -1; }, "--map-smoothing"},
       {[](mg::PlanOptions* o) { o->min_object_angle = 4.0; }, "--min-object-angle"},
       {[](mg::PlanOptions* o) { o->min_object_angle = std::nan(""); }, "--min-object-angle"},
+      {[](mg::PlanOptions* o) { o->thumb_clearance = -0.01; }, "--thumb-clearance"},
+      {[](mg::PlanOptions* o) { o->thumb_clearance = std::nan(""); }, "--thumb-clearance"},
   };
   for (const Case& c : cases) {
     mg::PlanOptions o;

@@ -264,6 +264,8 @@ Status request_to_message(const PlanRequest& request, msg::ObjectRequest* out) {
   if (o.d_cut) params.emplace_back("d_cut", number(*o.d_cut));
   if (o.slice_spacing) params.emplace_back("slice_spacing", number(*o.slice_spacing));
   params.emplace_back("min_object_angle", number(o.min_object_angle));
+  params.emplace_back("rest_against_thumb", o.rest_against_thumb ? "true" : "false");
+  params.emplace_back("thumb_clearance", number(o.thumb_clearance));
   if (!o.d_back.empty()) {
     std::string list;
     for (double d : o.d_back) list += (list.empty() ? "" : ",") + number(d);
@@ -380,6 +382,8 @@ Status request_from_message(const msg::ObjectRequest& in, PlanRequest* out) {
     else if (name == "d_cut") ok = opt(&o.d_cut);
     else if (name == "slice_spacing") ok = opt(&o.slice_spacing);
     else if (name == "min_object_angle") ok = dbl(&o.min_object_angle);
+    else if (name == "rest_against_thumb") ok = parse_bool(value, &o.rest_against_thumb);
+    else if (name == "thumb_clearance") ok = dbl(&o.thumb_clearance);
     else if (name == "baseline_spacing") ok = opt(&o.baseline_spacing);
     else if (name == "friction") ok = dbl(&o.friction);
     else if (name == "approach_axis") ok = parse_approach_convention(value, &o.approach_axis);
