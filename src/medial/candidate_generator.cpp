@@ -375,6 +375,38 @@ class Generator {
     return best_point;
   }
 
+  /// Median distance of a ring's points from its centre [m].
+  static double ring_radius(const Cluster& cl) {
+    std::vector<double> r;
+    for (const auto& q : cl.points) r.push_back((q - cl.center).norm());
+    if (r.empty()) return 0.0;
+    std::nth_element(r.begin(), r.begin() + static_cast<long>(r.size() / 2), r.end());
+    return r[r.size() / 2];
+  }
+
+  /// Heuristic 6, rim grasps: the direction down the wall of an open end at azimuth `radial`, from
+  /// the ring of plane order[w] to the deepest co-axial ring (centre within match distance) at most
+  /// HandSpec::largest_ball_diameter further in, each taken at its median radius; `fallback` (the
+  /// axis) when there is none.
+  Eigen::Vector3d wall_direction(const std::vector<int>& order, int w, const Cluster& ring,
+                                 const Eigen::Vector3d& radial, const Eigen::Vector3d& fallback) const {
+    const int s = order[static_cast<std::size_t>(w)];
+    const Eigen::Vector3d top = at(s, ring.center) + ring_radius(ring) * radial;
+    Eigen::Vector3d low = top;
+    const int index = analysis_.slices[s].index;
+    for (std::size_t k = static_cast<std::size_t>(w) + 1; k < order.size(); ++k) {
+      const int n = order[k];
+      if (std::abs(analysis_.slices[n].index - index) * frame_.spacing > hand_.largest_ball_diameter + 1e-9) break;
+      for (const Cluster& other : analysis_.slices[n].clusters) {
+        if (other.structure != SliceStructure::kCircle || (other.center - ring.center).norm() > match_) continue;
+        low = at(n, other.center) + ring_radius(other) * radial;
+        break;
+      }
+    }
+    const Eigen::Vector3d d = low - top;
+    return d.norm() < 1e-9 ? fallback : Eigen::Vector3d(d.normalized());
+  }
+
   void perpendicular_basis(const Eigen::Vector3d& axis, Eigen::Vector3d* e1,
                            Eigen::Vector3d* e2) const {
     Eigen::Vector3d ref = frame_.u - frame_.u.dot(axis) * axis;
@@ -519,11 +551,12 @@ class Generator {
             const double phi = 2.0 * M_PI * k / o_.rim_azimuths;
             const Eigen::Vector3d radial = std::cos(phi) * e1 + std::sin(phi) * e2;
             const Eigen::Vector3d target = ring_point(s, cl, radial);
-            const double r = roll_for_finger_direction(approach, radial);
-            emit(approach, target, target, r, preshape_, Heuristic::kTopBottom, s, ids, true);
+            const Eigen::Vector3d down =
+                o_.rim_along_wall ? wall_direction(order, w, cl, radial, approach) : approach;
+            const double r = roll_for_finger_direction(down, radial);
+            emit(down, target, target, r, preshape_, Heuristic::kTopBottom, s, ids, true);
             if (o_.flip_rolls) {
-              emit(approach, target, target, r + M_PI, preshape_, Heuristic::kTopBottom, s, ids,
-                   true);
+              emit(down, target, target, r + M_PI, preshape_, Heuristic::kTopBottom, s, ids, true);
             }
           }
           continue;

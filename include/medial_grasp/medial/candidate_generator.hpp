@@ -130,6 +130,12 @@ struct CandidateGeneratorOptions {
   /// candidates would need 126 points with these rolls, more than any spacing tied to rho (one
   /// point per rho on the bowl: 52), so the count stays a fixed documented choice.
   int rim_azimuths = 32;
+  /// Heuristic 6: rim grasps approach down the wall's medial sheet at their azimuth (from the
+  /// rim's ring to the deepest co-axial ring at most HandSpec::largest_ball_diameter further in,
+  /// each at its median radius), so that on a flared vessel (the salad bowl) the thumb, which runs
+  /// along the approach, follows the wall instead of cutting into it. On a straight wall this is
+  /// the axis. False: every rim grasp approaches along the axis (issue 10 measured both).
+  bool rim_along_wall = true;
   /// Heuristic 6: an end is open when a ray cast along the axis through the ring's centre from
   /// outside first hits the object more than opening_depth_factor * rho beyond the end plane.
   double opening_depth_factor = 3.0;

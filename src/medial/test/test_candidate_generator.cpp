@@ -409,6 +409,45 @@ TEST(CandidateGenerator, CirclesAndRimOnAnOpenCup) {
   EXPECT_EQ(bottom, 4u * 2 * 2 * 2);
 }
 
+TEST(CandidateGenerator, RimGraspsOfAFlaredVesselApproachDownTheWall) {
+  // A vessel whose 5 mm wall flares outwards by 1 in 5 (mid-wall radius 0.0375 + 0.2 z): its
+  // rings widen with height. The rim grasps approach down the wall's medial sheet, tilted
+  // atan(0.2) from the axis towards it, from the top ring to the one 8 cm below; along the axis
+  // when asked.
+  const MeshQuery query(ts::revolve(
+      {{0, 0}, {0.04, 0}, {0.06, 0.10}, {0.055, 0.10}, {0.035, 0.005}, {0, 0.005}}, 96));
+  MedialAxis axis;
+  for (int k = 1; k <= 9; ++k) {
+    const double r = 0.0375 + 0.2 * 0.01 * k;
+    for (int i = 0; i < 48; ++i) {
+      const double a = 2 * M_PI * i / 48;
+      axis.centers.emplace_back(r * std::cos(a), r * std::sin(a), 0.01 * k);
+      axis.radii.push_back(0.0025);
+      axis.object_angles.push_back(M_PI);
+    }
+  }
+  const SliceAnalysis analysis = analyze_slices(axis, slicing());
+  CandidateGeneratorOptions o = one_roll();
+  const double tilt = std::atan(0.2);
+  std::size_t rim = 0;
+  for (const auto& c : generate_candidates(axis, analysis, hand(), &query, o).candidates) {
+    if (c.heuristic != Heuristic::kTopBottom || c.approach_O.z() > 0.0) continue;
+    ++rim;
+    const Eigen::Vector3d radial = Eigen::Vector3d(c.target_O.x(), c.target_O.y(), 0.0).normalized();
+    EXPECT_NEAR(c.approach_O.z(), -std::cos(tilt), 1e-6) << "candidate " << c.id;
+    EXPECT_NEAR(c.approach_O.dot(radial), -std::sin(tilt), 1e-2) << "candidate " << c.id;
+  }
+  EXPECT_EQ(rim, 16u * 2 * 2);
+  o.rim_along_wall = false;
+  rim = 0;
+  for (const auto& c : generate_candidates(axis, analysis, hand(), &query, o).candidates) {
+    if (c.heuristic != Heuristic::kTopBottom || c.approach_O.z() > 0.0) continue;
+    ++rim;
+    EXPECT_LT(c.approach_O.z(), -0.999999) << "candidate " << c.id;
+  }
+  EXPECT_EQ(rim, 16u * 2 * 2);
+}
+
 TEST(CandidateGenerator, RimGraspsStayOnTheRim) {
   // The rim wall is measured locally (its thickness), not as an object to rest against the thumb;
   // the cup's side grasps (4 cm reach: its outer radius) do move, by 0.0507 - 0.01 - 0.04 m.
