@@ -157,41 +157,42 @@ std::vector<double> target_shifts(const CandidateSet& moved, const CandidateSet&
   return shifts;
 }
 
+/// Target shifts along the finger direction of the long box's candidates with the thumb rest
+/// against the same candidates without it (`o.rest_against_thumb` is overridden).
+std::vector<double> long_box_shifts(const HandSpec& h, CandidateGeneratorOptions o) {
+  const LongBox box;
+  o.rest_against_thumb = true;
+  const CandidateSet rested = box.candidates(h, o);
+  o.rest_against_thumb = false;
+  const CandidateSet kept = box.candidates(h, o);
+  EXPECT_FALSE(kept.candidates.empty());
+  return target_shifts(rested, kept);
+}
+
 TEST(CandidateGenerator, NarrowObjectRestsAgainstTheThumb) {
   // The 6 cm box reaches 3 cm towards the thumb from the approach line through its central
   // sheet; the target moves along the finger direction by room - clearance - reach
   // = 0.0507 - 0.01 - 0.03 m, so the box's thumb-side face lies 1 cm from the thumb's pad.
-  const LongBox box;
-  CandidateGeneratorOptions o = one_roll();
-  const CandidateSet rested = box.candidates(hand_with_thumb_room(), o);
-  o.rest_against_thumb = false;
-  const CandidateSet kept = box.candidates(hand_with_thumb_room(), o);
-  ASSERT_FALSE(kept.candidates.empty());
-  for (double shift : target_shifts(rested, kept)) EXPECT_NEAR(shift, 0.0107, 1e-9);
+  const std::vector<double> shifts = long_box_shifts(hand_with_thumb_room(), one_roll());
+  ASSERT_FALSE(shifts.empty());
+  for (double shift : shifts) EXPECT_NEAR(shift, 0.0107, 1e-9);
 }
 
 TEST(CandidateGenerator, ObjectFillingTheThumbRoomStaysOnItsStructure) {
   // With a 2.5 cm clearance the room left (0.0257 m) is less than the box's 3 cm reach.
-  const LongBox box;
   CandidateGeneratorOptions o = one_roll();
   o.thumb_clearance = 0.025;
-  const CandidateSet rested = box.candidates(hand_with_thumb_room(), o);
-  o.rest_against_thumb = false;
-  const CandidateSet kept = box.candidates(hand_with_thumb_room(), o);
-  ASSERT_FALSE(kept.candidates.empty());
-  for (double shift : target_shifts(rested, kept)) EXPECT_EQ(shift, 0.0);
+  const std::vector<double> shifts = long_box_shifts(hand_with_thumb_room(), o);
+  ASSERT_FALSE(shifts.empty());
+  for (double shift : shifts) EXPECT_EQ(shift, 0.0);
 }
 
 TEST(CandidateGenerator, HandWithoutThumbRoomKeepsTargets) {
   // HandSpec::thumb_side_room 0: the grasp centre point frame, or a hand whose thumb does not run
   // along the approach.
-  const LongBox box;
-  CandidateGeneratorOptions o = one_roll();
-  const CandidateSet rested = box.candidates(hand(), o);
-  o.rest_against_thumb = false;
-  const CandidateSet kept = box.candidates(hand(), o);
-  ASSERT_FALSE(kept.candidates.empty());
-  for (double shift : target_shifts(rested, kept)) EXPECT_EQ(shift, 0.0);
+  const std::vector<double> shifts = long_box_shifts(hand(), one_roll());
+  ASSERT_FALSE(shifts.empty());
+  for (double shift : shifts) EXPECT_EQ(shift, 0.0);
 }
 
 TEST(CandidateGenerator, BentChainIsApproachedAlongItsPrincipalAxis) {
