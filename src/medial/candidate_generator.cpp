@@ -56,9 +56,15 @@ double angle_between(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return std::acos(std::clamp(c, -1.0, 1.0));
 }
 
-/// Principal direction of a few points, oriented along `hint`; `hint` when degenerate.
+/// Fewest structure centres an axis is fitted through. A line through two centres has no
+/// redundancy: one centre off by a sampling cell tilts it by atan(rho / spacing), 45 degrees at
+/// the paper's settings (the detergent's cap, issue 10).
+constexpr std::size_t kMinAxisCentres = 3;
+
+/// Principal direction of a few points, oriented along `hint`; `hint` when there are fewer than
+/// kMinAxisCentres or they coincide.
 Eigen::Vector3d fit_axis(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& hint) {
-  if (pts.size() < 2) return hint;
+  if (pts.size() < kMinAxisCentres) return hint;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& p : pts) mean += p;
   mean /= static_cast<double>(pts.size());

@@ -71,8 +71,9 @@ struct CandidateGeneratorOptions {
   bool flip_rolls = true;
 
   /// Window of adjacent planes on each side searched by heuristics 1-4 (tilted approaches, axis
-  /// fits), and the number of planes from each end the top/bottom heuristic looks at (it uses the
-  /// end-most of them that holds a star with ring, or else a circle or symmetry-axis element).
+  /// fits; an axis needs the centres of at least three planes, else it is the slicing axis), and
+  /// the number of planes from each end the top/bottom heuristic looks at (it uses the end-most of
+  /// them that holds a star with ring, or else a circle or symmetry-axis element).
   int adjacent_planes = 2;
   int top_bottom_planes = 2;
   /// Two structures in adjacent planes belong together when their reference points (branching

@@ -359,6 +359,45 @@ TEST(CandidateGenerator, SymmetryAxisOnACylinder) {
             2u * 4 * 2 * 2);
 }
 
+TEST(CandidateGenerator, SymmetryAxisFollowsALeaningCylinder) {
+  // A cylinder leaning 14 degrees in x: the axis fitted through five slice centres (each the CoG
+  // of the balls sliced at that height) is the leaning axis, and the approaches are perpendicular
+  // to it.
+  MedialAxis axis;
+  const Eigen::Vector3d a(0, 0, 0.02), b(0.02, 0, 0.10);
+  ts::add_segment(&axis, a, b, 0.02, 0.02, kStep);
+  const Eigen::Vector3d lean = (b - a).normalized();
+  const SliceAnalysis analysis = analyze_slices(axis, slicing());
+  const CandidateSet set = generate_candidates(axis, analysis, hand(), nullptr, one_roll());
+  std::size_t middle = 0, tilted = 0;
+  for (const auto& c : set.candidates) {
+    if (c.heuristic != Heuristic::kSymmetryAxis) continue;
+    if (c.target_O.z() < 0.04 - 1e-9 || c.target_O.z() > 0.08 + 1e-9) continue;
+    ++middle;
+    EXPECT_NEAR(c.approach_O.dot(lean), 0.0, 0.02) << c.approach_O.transpose();  // 1.1 degrees
+    tilted += std::abs(c.approach_O.z()) > 0.2;
+  }
+  EXPECT_GT(middle, 0u);
+  EXPECT_GT(tilted, 0u);
+}
+
+TEST(CandidateGenerator, TwoOffsetCentresDoNotTiltTheAxis) {
+  // Two slices whose centres are 1 cm apart sideways (a cap's top plane, detergent, issue 10): a
+  // line through two centres has no redundancy, so the axis stays the slicing axis instead of
+  // leaning 45 degrees.
+  MedialAxis axis;
+  ts::add_segment(&axis, {0, 0, 0.03}, {0.01, 0, 0.04}, 0.02, 0.02, kStep);
+  const SliceAnalysis analysis = analyze_slices(axis, slicing());
+  ASSERT_EQ(analysis.slices.size(), 2u);
+  const CandidateSet set = generate_candidates(axis, analysis, hand(), nullptr, one_roll());
+  ASSERT_GT(count(set, Heuristic::kSymmetryAxis), 0u);
+  for (const auto& c : set.candidates) {
+    if (c.heuristic == Heuristic::kSymmetryAxis) {
+      EXPECT_NEAR(c.approach_O.z(), 0.0, 1e-9) << c.approach_O.transpose();
+    }
+  }
+}
+
 TriangleMesh cup_mesh() {
   return ts::revolve({{0, 0}, {0.04, 0}, {0.04, 0.10}, {0.035, 0.10}, {0.035, 0.005}, {0, 0.005}},
                      96);
