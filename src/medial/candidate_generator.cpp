@@ -673,6 +673,10 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
       if (it != o.d_back_by_heuristic.end() && !it->second.empty()) d_back = &it->second;
     }
     out->generated += d_back->size();
+    if (o.approach_must_meet_object && mesh != nullptr && object_width(*mesh, p.target, p.approach) <= 0.0) {
+      out->filtered_by_size += d_back->size();
+      continue;
+    }
     if (o.size_filter && mesh != nullptr) {
       const Eigen::Vector3d f = finger_direction(p.approach, p.roll);
       double width = object_width(*mesh, p.local_width ? p.target : p.width_point, f, p.local_width);

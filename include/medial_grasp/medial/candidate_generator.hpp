@@ -37,6 +37,13 @@ struct CandidateGeneratorOptions {
   /// along the slicing axis) exceeds HandSpec::largest_ball_diameter. Needs a mesh; without one
   /// nothing is filtered.
   bool size_filter = true;
+  /// Heuristic 7's ray test on the approach line itself (issue 10): drop candidates whose line
+  /// through Pt along Pd misses the object, counted in CandidateSet::filtered_by_size. Slices take
+  /// every medial point into its nearest plane (§II-C.1), so the small balls under a top face can
+  /// land in a plane just above the object (the detergent's cap, 0.6 mm; the spray's head,
+  /// 3.6 mm); a side grasp there aims at nothing. Top grasps along the axis meet the object and
+  /// stay. Needs a mesh, as size_filter does.
+  bool approach_must_meet_object = true;
   /// Heuristic 7, placement (issue 10): with a hand whose thumb runs along the approach
   /// (HandSpec::thumb_side_room > 0, the palm normal convention), move the target Pt along the
   /// finger direction so that an object narrower than that room rests `thumb_clearance` from the

@@ -20,7 +20,8 @@ struct CandidateSet {
   std::vector<GraspCandidate> candidates;
   /// Candidates produced before the size filter (heuristic 7), d_back variants included.
   std::size_t generated = 0;
-  /// Candidates dropped by the size filter (wider than HandSpec::largest_ball_diameter).
+  /// Candidates dropped by heuristic 7's ray tests: wider than HandSpec::largest_ball_diameter,
+  /// or (medial planner) an approach line that misses the object.
   std::size_t filtered_by_size = 0;
   /// Kept candidates per heuristic.
   std::map<Heuristic, std::size_t> by_heuristic;

@@ -398,6 +398,32 @@ TEST(CandidateGenerator, TwoOffsetCentresDoNotTiltTheAxis) {
   }
 }
 
+TEST(CandidateGenerator, SideGraspsOnAPlaneAboveTheObjectAreDropped) {
+  // A cylinder 0.1275 m high whose top medial point (0.1265 m) is projected into the plane at
+  // 0.13 m, 2.5 mm above the object: side grasps there aim at nothing and are dropped; the top
+  // grasps along the axis meet the object and stay.
+  const MeshQuery query(ts::revolve({{0, 0}, {0.03, 0}, {0.03, 0.1275}, {0, 0.1275}}, 64));
+  MedialAxis axis;
+  ts::add_segment(&axis, {0, 0, 0.03}, {0, 0, 0.1265}, 0.03, 0.03, kStep);
+  const SliceAnalysis analysis = analyze_slices(axis, slicing());
+  ASSERT_EQ(analysis.slices.back().index, 13);
+  auto side_grasps_above = [](const CandidateSet& set) {
+    std::size_t n = 0;
+    for (const auto& c : set.candidates) n += c.heuristic == Heuristic::kSymmetryAxis && c.target_O.z() > 0.1275;
+    return n;
+  };
+  CandidateGeneratorOptions keep = one_roll();
+  keep.approach_must_meet_object = false;
+  const CandidateSet kept = generate_candidates(axis, analysis, hand(), &query, keep);
+  const CandidateSet dropped = generate_candidates(axis, analysis, hand(), &query, one_roll());
+  EXPECT_EQ(side_grasps_above(kept), 16u * 2 * 2);
+  EXPECT_EQ(side_grasps_above(dropped), 0u);
+  EXPECT_EQ(dropped.filtered_by_size, kept.filtered_by_size + 16u * 2 * 2);
+  EXPECT_EQ(count(dropped, Heuristic::kTopBottom), count(kept, Heuristic::kTopBottom));
+  EXPECT_GT(count(dropped, Heuristic::kTopBottom), 0u);
+  expect_pointing_at_object(dropped, Heuristic::kSymmetryAxis, axis, query);
+}
+
 TriangleMesh cup_mesh() {
   return ts::revolve({{0, 0}, {0.04, 0}, {0.04, 0.10}, {0.035, 0.10}, {0.035, 0.005}, {0, 0.005}},
                      96);
