@@ -643,6 +643,24 @@ double thumb_side_extent(const MeshQuery& mesh, const Eigen::AlignedBox3d& box, 
   return extent;
 }
 
+/// Offset of the two lines approach_meets_object() casts beside the approach line, as a fraction
+/// of the slice spacing (0.1 mm at the paper's 1 cm).
+constexpr double kInteriorOffsetFraction = 0.01;
+
+/// Whether the line through `target` along `approach` runs through the object's interior: the
+/// lines beside it, offset by kInteriorOffsetFraction of the slab (`slab`, Proto::width_slab) along
+/// the slicing axis made perpendicular to the approach, both cross the object. A line in a face's
+/// plane (a slice plane on the object's bottom, or just above its top) then fails however the ray
+/// caster treats the face's edges; an approach along the axis is tested on itself.
+bool approach_meets_object(const MeshQuery& mesh, const Eigen::Vector3d& target, const Eigen::Vector3d& approach,
+                           const Eigen::Vector3d& slab) {
+  const Eigen::Vector3d a = approach.normalized();
+  const Eigen::Vector3d side = slab - slab.dot(a) * a;
+  if (side.norm() < 1e-3 * slab.norm() || slab.norm() < 1e-12) return object_width(mesh, target, a) > 0.0;
+  const Eigen::Vector3d offset = (4.0 * kInteriorOffsetFraction * slab.norm()) * side.normalized();
+  return object_width(mesh, target + offset, a) > 0.0 && object_width(mesh, target - offset, a) > 0.0;
+}
+
 bool in_box(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
 }
@@ -673,7 +691,8 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
       if (it != o.d_back_by_heuristic.end() && !it->second.empty()) d_back = &it->second;
     }
     out->generated += d_back->size();
-    if (o.approach_must_meet_object && mesh != nullptr && object_width(*mesh, p.target, p.approach) <= 0.0) {
+    if (o.approach_must_meet_object && mesh != nullptr &&
+        !approach_meets_object(*mesh, p.target, p.approach, p.width_slab)) {
       out->filtered_by_size += d_back->size();
       continue;
     }

@@ -38,11 +38,15 @@ struct CandidateGeneratorOptions {
   /// nothing is filtered.
   bool size_filter = true;
   /// Heuristic 7's ray test on the approach line itself (issue 10): drop candidates whose line
-  /// through Pt along Pd misses the object, counted in CandidateSet::filtered_by_size. Slices take
-  /// every medial point into its nearest plane (§II-C.1), so the small balls under a top face can
-  /// land in a plane just above the object (the detergent's cap, 0.6 mm; the spray's head,
-  /// 3.6 mm); a side grasp there aims at nothing. Top grasps along the axis meet the object and
-  /// stay. Needs a mesh, as size_filter does.
+  /// through Pt along Pd does not run through the object's interior, counted in
+  /// CandidateSet::filtered_by_size. Slices take every medial point into its nearest plane
+  /// (§II-C.1), so the small balls under a top face can land in a plane just above the object
+  /// (the detergent's cap, 0.6 mm; the spray's head, 3.6 mm), and a plane can lie in an end face
+  /// (the support plane under a flat bottom): a side grasp there aims at nothing or along the
+  /// boundary. Tested on the two lines 0.01 slice spacing beside Pt along the slicing axis (made
+  /// perpendicular to Pd), both of which must cross the object, so that a line in a face's plane
+  /// fails however the ray caster treats the face's edges. Top grasps along the axis are tested on
+  /// their own line and stay. Needs a mesh, as size_filter does.
   bool approach_must_meet_object = true;
   /// Heuristic 7, placement (issue 10): with a hand whose thumb runs along the approach
   /// (HandSpec::thumb_side_room > 0, the palm normal convention), move the target Pt along the

@@ -424,6 +424,25 @@ TEST(CandidateGenerator, SideGraspsOnAPlaneAboveTheObjectAreDropped) {
   expect_pointing_at_object(dropped, Heuristic::kSymmetryAxis, axis, query);
 }
 
+TEST(CandidateGenerator, SideGraspsInTheEndFacesPlanesAreDropped) {
+  // A cylinder from z = 0 to 0.06 whose end planes are slice planes: a side grasp there runs in
+  // the bottom or top face's plane, along the object's boundary, not through it, and is dropped
+  // whatever the ray caster makes of the face's edges; the grasps along the axis stay.
+  const MeshQuery query(ts::revolve({{0, 0}, {0.03, 0}, {0.03, 0.06}, {0, 0.06}}, 64));
+  MedialAxis axis;
+  ts::add_segment(&axis, {0, 0, 0.0}, {0, 0, 0.06}, 0.03, 0.03, kStep);
+  const SliceAnalysis analysis = analyze_slices(axis, slicing());
+  ASSERT_EQ(analysis.slices.size(), 7u);
+  const CandidateSet set = generate_candidates(axis, analysis, hand(), &query, one_roll());
+  std::set<long> heights;
+  for (const auto& c : set.candidates) {
+    if (c.heuristic == Heuristic::kSymmetryAxis) heights.insert(std::lround(c.target_O.z() * 100));
+  }
+  EXPECT_EQ(heights, (std::set<long>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(count(set, Heuristic::kSymmetryAxis), 5u * 16 * 2 * 2);
+  EXPECT_GT(count(set, Heuristic::kTopBottom), 0u);
+}
+
 TriangleMesh cup_mesh() {
   return ts::revolve({{0, 0}, {0.04, 0}, {0.04, 0.10}, {0.035, 0.10}, {0.035, 0.005}, {0, 0.005}},
                      96);
