@@ -324,10 +324,21 @@ TEST(CandidateGenerator, StarExceptionsIsoscelesAndSquare) {
   EXPECT_EQ(dirs, (std::set<std::pair<long, long>>{{1, 0}, {-1, 0}, {0, 1}, {0, -1}}));
 }
 
-TEST(CandidateGenerator, SymmetryAxisOnACylinder) {
-  const MeshQuery query(ts::revolve({{0, 0}, {0.03, 0}, {0.03, 0.12}, {0, 0.12}}, 64));
+/// A solid cylinder of radius 0.03 m from z = 0 to `height`.
+TriangleMesh cylinder(double height) {
+  return ts::revolve({{0, 0}, {0.03, 0}, {0.03, height}, {0, height}}, 64);
+}
+
+/// Its medial axis between heights z0 and z1: balls of radius 0.03 m on the axis every kStep.
+MedialAxis cylinder_axis(double z0, double z1) {
   MedialAxis axis;
-  ts::add_segment(&axis, {0, 0, 0.03}, {0, 0, 0.09}, 0.03, 0.03, kStep);
+  ts::add_segment(&axis, {0, 0, z0}, {0, 0, z1}, 0.03, 0.03, kStep);
+  return axis;
+}
+
+TEST(CandidateGenerator, SymmetryAxisOnACylinder) {
+  const MeshQuery query(cylinder(0.12));
+  const MedialAxis axis = cylinder_axis(0.03, 0.09);
   const SliceAnalysis analysis = analyze_slices(axis, slicing());
   ASSERT_EQ(analysis.slices.size(), 7u);
   for (const auto& s : analysis.slices) {
@@ -402,9 +413,8 @@ TEST(CandidateGenerator, SideGraspsOnAPlaneAboveTheObjectAreDropped) {
   // A cylinder 0.1275 m high whose top medial point (0.1265 m) is projected into the plane at
   // 0.13 m, 2.5 mm above the object: side grasps there aim at nothing and are dropped; the top
   // grasps along the axis meet the object and stay.
-  const MeshQuery query(ts::revolve({{0, 0}, {0.03, 0}, {0.03, 0.1275}, {0, 0.1275}}, 64));
-  MedialAxis axis;
-  ts::add_segment(&axis, {0, 0, 0.03}, {0, 0, 0.1265}, 0.03, 0.03, kStep);
+  const MeshQuery query(cylinder(0.1275));
+  const MedialAxis axis = cylinder_axis(0.03, 0.1265);
   const SliceAnalysis analysis = analyze_slices(axis, slicing());
   ASSERT_EQ(analysis.slices.back().index, 13);
   auto side_grasps_above = [](const CandidateSet& set) {
@@ -428,9 +438,8 @@ TEST(CandidateGenerator, SideGraspsInTheEndFacesPlanesAreDropped) {
   // A cylinder from z = 0 to 0.06 whose end planes are slice planes: a side grasp there runs in
   // the bottom or top face's plane, along the object's boundary, not through it, and is dropped
   // whatever the ray caster makes of the face's edges; the grasps along the axis stay.
-  const MeshQuery query(ts::revolve({{0, 0}, {0.03, 0}, {0.03, 0.06}, {0, 0.06}}, 64));
-  MedialAxis axis;
-  ts::add_segment(&axis, {0, 0, 0.0}, {0, 0, 0.06}, 0.03, 0.03, kStep);
+  const MeshQuery query(cylinder(0.06));
+  const MedialAxis axis = cylinder_axis(0.0, 0.06);
   const SliceAnalysis analysis = analyze_slices(axis, slicing());
   ASSERT_EQ(analysis.slices.size(), 7u);
   const CandidateSet set = generate_candidates(axis, analysis, hand(), &query, one_roll());
