@@ -257,6 +257,60 @@ class Generator {
     emit_pd(s, {c}, v1, v2, Heuristic::kPreferenceDirection, true, c);
   }
 
+  /// End points and lengths of the spikes of a star's first branching vertex.
+  static void star_spikes(const Cluster& cl, std::vector<Eigen::Vector2d>* ends,
+                          std::vector<double>* lengths) {
+    const Eigen::Vector2d b = cl.branching_vertices[0];
+    for (const Spike& sp : cl.spikes) {
+      if (sp.branch != 0) continue;
+      if ((cl.points[sp.end_vertex] - b).norm() < 1e-9) continue;
+      ends->push_back(cl.points[sp.end_vertex]);
+      lengths->push_back(sp.length);
+    }
+  }
+
+  /// The means of CandidateGeneratorOptions::star_symmetry_over_adjacent_planes, in place: `dirs`
+  /// (unit) and `lengths` of the star with branching vertex `b` in plane s.
+  void average_star_spikes(int s, const Eigen::Vector2d& b, std::vector<Eigen::Vector2d>* dirs,
+                           std::vector<double>* lengths) const {
+    const std::size_t m = dirs->size();
+    std::vector<Eigen::Vector2d> dir_sum = *dirs;
+    std::vector<double> length_sum = *lengths;
+    std::vector<int> n(m, 1);
+    for_neighbors(s, o_.adjacent_planes, [&](int p) {
+      for (const Cluster& other : analysis_.slices[p].clusters) {
+        if (other.structure != SliceStructure::kStar || other.branching_vertices.empty()) continue;
+        const Eigen::Vector2d other_b = other.branching_vertices[0];
+        if ((other_b - b).norm() > match_) continue;
+        std::vector<Eigen::Vector2d> ends;
+        std::vector<double> other_lengths;
+        star_spikes(other, &ends, &other_lengths);
+        if (ends.size() != m) continue;
+        std::vector<std::size_t> match(m);
+        std::set<std::size_t> used;
+        for (std::size_t k = 0; k < m; ++k) {
+          const Eigen::Vector2d d = (ends[k] - other_b).normalized();
+          std::size_t best = 0;
+          for (std::size_t q = 1; q < m; ++q) {
+            if (d.dot((*dirs)[q]) > d.dot((*dirs)[best])) best = q;
+          }
+          match[k] = best;
+          used.insert(best);
+        }
+        if (used.size() != m) continue;
+        for (std::size_t k = 0; k < m; ++k) {
+          dir_sum[match[k]] += (ends[k] - other_b).normalized();
+          length_sum[match[k]] += other_lengths[k];
+          ++n[match[k]];
+        }
+      }
+    });
+    for (std::size_t k = 0; k < m; ++k) {
+      if (dir_sum[k].norm() > 1e-9) (*dirs)[k] = dir_sum[k].normalized();
+      (*lengths)[k] = length_sum[k] / n[k];
+    }
+  }
+
   // §II-D.2
   void star(int s, int c) {
     const Cluster& cl = analysis_.slices[s].clusters[c];
@@ -264,12 +318,7 @@ class Generator {
     const Eigen::Vector2d b = cl.branching_vertices[0];
     std::vector<Eigen::Vector2d> ends;
     std::vector<double> lengths;
-    for (const Spike& sp : cl.spikes) {
-      if (sp.branch != 0) continue;
-      if ((cl.points[sp.end_vertex] - b).norm() < 1e-9) continue;
-      ends.push_back(cl.points[sp.end_vertex]);
-      lengths.push_back(sp.length);
-    }
+    star_spikes(cl, &ends, &lengths);
     const std::size_t m = ends.size();
     if (m == 0) return;
     std::vector<Eigen::Vector2d> dirs;
@@ -278,12 +327,15 @@ class Generator {
       return std::abs(a - bb) <= o_.star_symmetry_length_tolerance * std::max(a, bb);
     };
     if (m == 3) {
+      std::vector<Eigen::Vector2d> sym_dirs = dirs;
+      std::vector<double> sym_lengths = lengths;
+      if (o_.star_symmetry_over_adjacent_planes) average_star_spikes(s, b, &sym_dirs, &sym_lengths);
       std::vector<int> axes;
       for (int k = 0; k < 3; ++k) {
         const int i = (k + 1) % 3, j = (k + 2) % 3;
-        if (std::abs(angle_between(dirs[k], dirs[i]) - angle_between(dirs[k], dirs[j])) <
-                o_.star_symmetry_angle_tolerance &&
-            similar_length(lengths[i], lengths[j])) {
+        if (std::abs(angle_between(sym_dirs[k], sym_dirs[i]) -
+                     angle_between(sym_dirs[k], sym_dirs[j])) < o_.star_symmetry_angle_tolerance &&
+            similar_length(sym_lengths[i], sym_lengths[j])) {
           axes.push_back(k);
         }
       }

@@ -120,6 +120,16 @@ struct CandidateGeneratorOptions {
   /// star_symmetry_length_tolerance (relative to the longer one).
   double star_symmetry_angle_tolerance = 0.17453292519943295;  // 10°
   double star_symmetry_length_tolerance = 0.25;
+  /// Heuristic 2 looks at adjacent planes for the three-spike test too (issue 10): the spike
+  /// directions (unit vectors) and lengths it tests are the means over this star and the
+  /// three-spike stars of the adjacent_planes planes on either side whose branching vertex lies
+  /// within match distance, each of their spikes matched one to one to the closest in direction.
+  /// One plane's spikes end at single Voronoi vertices near the corners, and their noise decides
+  /// alone whether an equilateral star looks symmetric about exactly one spike: on the prismatic
+  /// box 9 of 23 planes became preference directions (2 approaches instead of one per spike),
+  /// 2 with the mean over 5 planes. The approaches still use the plane's own spikes. False: the
+  /// plane's spikes alone.
+  bool star_symmetry_over_adjacent_planes = true;
   /// Heuristic 2: a four-spike star is a square when opposite spikes are anti-parallel within this
   /// angle and the spike lengths differ by less than star_symmetry_length_tolerance.
   double square_angle_tolerance = 0.17453292519943295;  // 10°

@@ -324,6 +324,50 @@ TEST(CandidateGenerator, StarExceptionsIsoscelesAndSquare) {
   EXPECT_EQ(dirs, (std::set<std::pair<long, long>>{{1, 0}, {-1, 0}, {0, 1}, {0, -1}}));
 }
 
+/// In-plane approach azimuths [deg] of the star candidates targeting plane z.
+std::set<long> star_azimuths_at(const CandidateSet& set, double z) {
+  std::set<long> azimuths;
+  for (const auto& c : set.candidates) {
+    if (c.heuristic != Heuristic::kStar || std::abs(c.target_O.z() - z) > 1e-9) continue;
+    if (std::abs(c.approach_O.z()) > 1e-9) continue;
+    azimuths.insert(std::lround(std::atan2(c.approach_O.y(), c.approach_O.x()) * 180 / M_PI));
+  }
+  return azimuths;
+}
+
+TEST(CandidateGenerator, StarSymmetryIsJudgedOverAdjacentPlanes) {
+  // Five planes of an equilateral prism; the middle one's two lower spikes are bent 10 degrees
+  // up (tips at 90, 200 and 340 degrees), so that alone it is symmetric about the top spike only.
+  const double side = 0.09;
+  const double inradius = side / (2 * std::sqrt(3.0));
+  const double R = side / std::sqrt(3.0);
+  auto tip = [&](double degrees) {
+    return Eigen::Vector2d(R * std::cos(degrees * M_PI / 180), R * std::sin(degrees * M_PI / 180));
+  };
+  MedialAxis axis;
+  for (int k = 1; k <= 5; ++k) {
+    if (k == 3) {
+      add_star_slice(&axis, {tip(90), tip(200), tip(340)}, inradius, 0.01 * k);
+    } else {
+      add_star_slice(&axis, triangle(side), inradius, 0.01 * k);
+    }
+  }
+  const SliceAnalysis analysis = analyze_slices(axis, slicing());
+  ASSERT_EQ(analysis.slices.size(), 5u);
+  for (const auto& s : analysis.slices) ASSERT_EQ(s.clusters[0].structure, SliceStructure::kStar);
+  CandidateGeneratorOptions o = one_roll();
+  o.top_bottom = false;
+  // Over the five planes the star is equilateral: one approach per spike, from its tip.
+  const CandidateSet averaged = generate_candidates(axis, analysis, hand(), nullptr, o);
+  EXPECT_EQ(star_azimuths_at(averaged, 0.03), (std::set<long>{-90, 20, 160}));
+  // The middle plane alone is a preference direction along its top spike: -y and +y.
+  o.star_symmetry_over_adjacent_planes = false;
+  const CandidateSet alone = generate_candidates(axis, analysis, hand(), nullptr, o);
+  EXPECT_EQ(star_azimuths_at(alone, 0.03), (std::set<long>{-90, 90}));
+  // The undisturbed planes are stars either way.
+  EXPECT_EQ(star_azimuths_at(alone, 0.01), (std::set<long>{-90, 30, 150}));
+}
+
 /// A solid cylinder of radius 0.03 m from z = 0 to `height`.
 TriangleMesh cylinder(double height) {
   return ts::revolve({{0, 0}, {0.03, 0}, {0.03, height}, {0, height}}, 64);
