@@ -145,6 +145,9 @@ bool parse(const json& j, const std::string& folder, HandDescription* d, std::st
   if (j.contains("thumb_side_room") && !read_positive(j, "thumb_side_room", &d->thumb_side_room, error)) {
     return false;
   }
+  if (j.contains("thumb_reach") && !read_positive(j, "thumb_reach", &d->thumb_reach, error)) {
+    return false;
+  }
   if (!read_positive(j, "aperture", &d->aperture, error) ||
       !read_string(j, "default_preshape", &d->default_preshape, error)) {
     return false;
@@ -253,6 +256,7 @@ HandSpec HandDescription::to_hand_spec(ApproachConvention convention) const {
   // With the grasp centre point frame the thumb opens in a V towards the object, not along the
   // approach: no room to rest objects against.
   spec.thumb_side_room = convention == ApproachConvention::kPalmNormal ? thumb_side_room : 0.0;
+  spec.thumb_reach = convention == ApproachConvention::kPalmNormal ? thumb_reach : 0.0;
   return spec;
 }
 

@@ -64,6 +64,14 @@ TEST(HandModel, ThumbSideRoomIsPublishedWithThePalmNormalOnly) {
   EXPECT_DOUBLE_EQ(load("parallel_gripper.hand.json").description().to_hand_spec().thumb_side_room, 0.0);
 }
 
+TEST(HandModel, ThumbReachIsPublishedWithThePalmNormalOnly) {
+  // ARMAR-III: thumb_j0 at x = -0.0489, 0.0402 + 0.0588 to the tip; palm centre at x = -0.013.
+  const HandModel model = load("armar3_hand.hand.json");
+  EXPECT_DOUBLE_EQ(model.description().to_hand_spec(ApproachConvention::kPalmNormal).thumb_reach, 0.135);
+  EXPECT_DOUBLE_EQ(model.description().to_hand_spec(ApproachConvention::kGraspCenterPoint).thumb_reach, 0.0);
+  EXPECT_DOUBLE_EQ(load("parallel_gripper.hand.json").description().to_hand_spec().thumb_reach, 0.0);
+}
+
 TEST(HandModel, GcpBallDefaultsToThePalmNormalOne) {
   const HandModel model = load("parallel_gripper.hand.json");
   EXPECT_DOUBLE_EQ(model.description().gcp_largest_ball_diameter, model.description().largest_ball_diameter);

@@ -160,6 +160,12 @@ TEST_F(HandModelErrors, GcpBallDiameterMustBePositive) {
   EXPECT_NE(s.message().find("gcp_largest_ball_diameter"), std::string::npos) << s.message();
 }
 
+TEST_F(HandModelErrors, ThumbReachMustBePositive) {
+  const Status s = load(base() + joint("j", "revolute", "palm", "finger"), R"(, "thumb_reach": 0)");
+  EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
+  EXPECT_NE(s.message().find("thumb_reach"), std::string::npos) << s.message();
+}
+
 TEST_F(HandModelErrors, ThumbSideRoomMustBePositive) {
   const Status s = load(base() + joint("j", "revolute", "palm", "finger"), R"(, "thumb_side_room": -0.05)");
   EXPECT_EQ(s.code(), StatusCode::kInvalidInput);

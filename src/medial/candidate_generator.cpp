@@ -713,6 +713,25 @@ bool approach_meets_object(const MeshQuery& mesh, const Eigen::Vector3d& target,
   return object_width(mesh, target + offset, a) > 0.0 && object_width(mesh, target - offset, a) > 0.0;
 }
 
+/// Distance along `direction` from `origin` to the first crossing of the object, or infinity.
+double first_crossing(const MeshQuery& mesh, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) {
+  RayHit hit;
+  if (!mesh.first_hit(origin, direction, &hit)) return std::numeric_limits<double>::infinity();
+  return hit.distance;
+}
+
+/// CandidateGeneratorOptions::choose_thumb_side's test for a thumb at `thumb_side` (unit,
+/// perpendicular to the approach) of the palm centre's line through `target`; `start` is the
+/// distance behind the target the rays start from (outside the object).
+bool thumb_line_blocked(const MeshQuery& mesh, const HandSpec& hand, const Eigen::Vector3d& target,
+                        const Eigen::Vector3d& approach, const Eigen::Vector3d& thumb_side, double start) {
+  const Eigen::Vector3d a = approach.normalized();
+  const double palm = first_crossing(mesh, target - start * a, a);
+  if (!std::isfinite(palm)) return false;
+  const double thumb = first_crossing(mesh, target + hand.thumb_side_room * thumb_side - start * a, a);
+  return thumb <= palm + hand.thumb_reach;
+}
+
 bool in_box(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
 }
@@ -728,6 +747,8 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
   if (mesh != nullptr) {
     for (const auto& v : mesh->mesh().vertices) box.extend(v);
   }
+  const bool choose_side = o.choose_thumb_side && o.flip_rolls && mesh != nullptr && !box.isEmpty() &&
+                           hand.thumb_side_room > 0.0 && hand.thumb_reach > 0.0;
   const bool handle = !o.handle_d_back.empty() &&
                       (o.handle_box_min.array() <= o.handle_box_max.array()).all();
   for (Proto& p : protos) {
@@ -756,6 +777,16 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
                           object_width(*mesh, p.width_point - p.width_slab, f)});
       }
       if (width > hand.largest_ball_diameter) {
+        out->filtered_by_size += d_back->size();
+        continue;
+      }
+    }
+    if (choose_side) {
+      // The thumb lies on -finger (HandSpec::thumb_side_room); the twin's on +finger.
+      const Eigen::Vector3d f = finger_direction(p.approach, p.roll);
+      const double start = box.diagonal().norm() + (p.target - box.center()).norm() + 1e-3;
+      if (thumb_line_blocked(*mesh, hand, p.target, p.approach, -f, start) &&
+          !thumb_line_blocked(*mesh, hand, p.target, p.approach, f, start)) {
         out->filtered_by_size += d_back->size();
         continue;
       }

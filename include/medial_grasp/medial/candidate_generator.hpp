@@ -62,6 +62,17 @@ struct CandidateGeneratorOptions {
   /// the middle of the plateau measured on the prismatic box (49.7-51.7 % force closure from 0.5
   /// to 1.5 cm, 24.5 % at 0.25 cm, where the pad grazes the object on the approach).
   double thumb_clearance = kThumbClearance;
+  /// Heuristic 7, thumb side (issue 10; the paper's rolls "that make it probable that the fingers
+  /// will be able to wrap around the object", §II-D.1): with a hand whose thumb runs along the
+  /// approach (HandSpec::thumb_side_room and thumb_reach > 0) and flip_rolls on, every roll has a
+  /// twin rolled by pi with the thumb on the other side of the approach line. The thumb's line
+  /// (through Pt + thumb_side_room on the thumb's side, along Pd) is blocked when it meets the
+  /// object before the palm centre's line does, or less than thumb_reach after it. A candidate whose
+  /// thumb line is blocked while its twin's is clear is dropped (counted in
+  /// CandidateSet::filtered_by_size): the thumb would land on another part of the object (a cup's
+  /// handle) and stop the hand. When both or neither are blocked both stay. Tested on Pt before
+  /// rest_against_thumb moves it. Needs a mesh, as size_filter does.
+  bool choose_thumb_side = true;
 
   /// d_back values each (Pd, Pt, Pr, Pp) is expanded with [m] (paper §III: 0 and 2.5 cm).
   std::vector<double> d_back{0.0, 0.025};

@@ -21,7 +21,8 @@ struct CandidateSet {
   /// Candidates produced before the size filter (heuristic 7), d_back variants included.
   std::size_t generated = 0;
   /// Candidates dropped by heuristic 7's ray tests: wider than HandSpec::largest_ball_diameter,
-  /// or (medial planner) an approach line that misses the object.
+  /// or (medial planner) an approach line that misses the object, or a thumb line that meets it
+  /// where the rolled twin's does not (CandidateGeneratorOptions::choose_thumb_side).
   std::size_t filtered_by_size = 0;
   /// Kept candidates per heuristic.
   std::map<Heuristic, std::size_t> by_heuristic;

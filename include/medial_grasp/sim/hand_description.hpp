@@ -86,6 +86,10 @@ struct HandDescription {
   /// preshape's thumb, which then runs along the approach; 0 (absent) when the hand has no such
   /// thumb. Published as HandSpec::thumb_side_room under ApproachConvention::kPalmNormal only.
   double thumb_side_room = 0.0;
+  /// Optional field `thumb_reach` [m]: how far that thumb runs along the approach past the plane
+  /// of the palm centre; 0 (absent) when the hand has no such thumb. Published as
+  /// HandSpec::thumb_reach under ApproachConvention::kPalmNormal only.
+  double thumb_reach = 0.0;
   /// Preshape used when a candidate does not name another.
   std::string default_preshape;
   /// Preshapes in file order.

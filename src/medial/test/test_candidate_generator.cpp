@@ -1,5 +1,6 @@
 // Each heuristic of paper §II-D on a solid built to trigger it (exact medial axes, real meshes).
 #include <cmath>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -412,6 +413,51 @@ TEST(CandidateGenerator, SymmetryAxisOnACylinder) {
   plain.preshapes = {"parallel"};
   EXPECT_EQ(count(generate_candidates(axis, analysis, plain, &query, one_roll()), Heuristic::kTopBottom),
             2u * 4 * 2 * 2);
+}
+
+TEST(CandidateGenerator, ThumbGoesOnTheSideAwayFromAHandle) {
+  // The cylinder with a handle bar at +x (x 0.04-0.09, |y| <= 0.008, z 0.02-0.10).
+  TriangleMesh mesh = cylinder(0.12);
+  ts::append(&mesh, ts::prism({{0.04, -0.008}, {0.09, -0.008}, {0.09, 0.008}, {0.04, 0.008}}, 0.02, 0.10));
+  const MeshQuery query(mesh);
+  const MedialAxis axis = cylinder_axis(0.03, 0.09);
+  const SliceAnalysis analysis = analyze_slices(axis, slicing());
+  ASSERT_EQ(analysis.slices.size(), 7u);
+  HandSpec thumb = hand_with_thumb_room();
+  thumb.thumb_reach = 0.135;
+  CandidateGeneratorOptions o = one_roll();
+  o.top_bottom = false;
+  // Finger directions of the kept candidates by the azimuth the hand comes from [deg].
+  auto fingers_by_azimuth = [](const CandidateSet& set) {
+    std::map<long, std::set<std::pair<long, long>>> fingers;
+    for (const auto& c : set.candidates) {
+      const long azimuth = std::lround(std::atan2(-c.approach_O.y(), -c.approach_O.x()) * 180 / M_PI);
+      const Eigen::Vector3d f = finger_direction(c.approach_O, c.roll);
+      fingers[azimuth].emplace(std::lround(10 * f.x()), std::lround(10 * f.y()));
+    }
+    return fingers;
+  };
+  const CandidateSet chosen = generate_candidates(axis, analysis, thumb, &query, o);
+  o.choose_thumb_side = false;
+  const CandidateSet both = generate_candidates(axis, analysis, thumb, &query, o);
+  // 16 azimuths, of which +-90 are too wide across the handle; 2 rolls; 2 d_back; 7 planes.
+  EXPECT_EQ(count(both, Heuristic::kSymmetryAxis), 7u * 14 * 2 * 2);
+  // From +-45, +-67.5, +-112.5 and +-135 degrees one thumb line runs into the handle.
+  EXPECT_EQ(count(chosen, Heuristic::kSymmetryAxis), 7u * (6 * 2 + 8) * 2);
+  EXPECT_EQ(chosen.filtered_by_size, both.filtered_by_size + 7u * 8 * 2);
+  auto fingers = fingers_by_azimuth(chosen);
+  // From 135 degrees the thumb (on -finger) stays on the side away from the handle.
+  EXPECT_EQ(fingers[135], (std::set<std::pair<long, long>>{{7, 7}}));
+  EXPECT_EQ(fingers[-135], (std::set<std::pair<long, long>>{{7, -7}}));
+  // Straight at the handle and from behind it both thumb lines are clear.
+  EXPECT_EQ(fingers[0].size(), 2u);
+  EXPECT_EQ(fingers[180].size(), 2u);
+  // The grasp centre point frame publishes no thumb: nothing is chosen.
+  HandSpec gcp = hand();
+  gcp.thumb_reach = 0.135;
+  o.choose_thumb_side = true;
+  EXPECT_EQ(count(generate_candidates(axis, analysis, gcp, &query, o), Heuristic::kSymmetryAxis),
+            count(both, Heuristic::kSymmetryAxis));
 }
 
 TEST(CandidateGenerator, SymmetryAxisFollowsALeaningCylinder) {
