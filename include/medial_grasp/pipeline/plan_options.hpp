@@ -80,6 +80,10 @@ struct PlanOptions {
   /// Gap between the thumb's pad and an object rested against it [m], finite and >= 0
   /// (CandidateGeneratorOptions::thumb_clearance).
   double thumb_clearance = kThumbClearance;
+  /// Medial planner, heuristic 7's thumb side: drop a roll whose straight thumb would meet the
+  /// object where its flipped twin's would not (palm normal approach only;
+  /// CandidateGeneratorOptions::choose_thumb_side). False keeps both rolls.
+  bool choose_thumb_side = true;
   /// Number of roll angles alpha_k = 0.125 pi k of the baseline (paper eq. 1: 8).
   int rolls = 8;
   /// Ray spacing of the surface-normal baseline [m]; empty: the paper's 0.01 (0.02 salad bowl).

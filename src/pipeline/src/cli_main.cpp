@@ -73,6 +73,7 @@ struct PlanCli {
   std::vector<double> d_back;
   bool no_jitter = false;
   bool no_thumb_rest = false;
+  bool both_thumb_sides = false;
   double resolution = 0.0, d_thresh = 0.0, d_cut = 0.0, slice_spacing = 0.0, baseline_spacing = 0.0;
   double min_object_angle_deg = medial_grasp::kSlicePlannerMinObjectAngle * 180.0 / M_PI;
   std::string approach_axis = "palm_normal";
@@ -122,6 +123,9 @@ void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
   app->add_flag("--no-thumb-rest", c->no_thumb_rest,
                 "Medial planner: keep every target on its structure (the palm centre's line through it), "
                 "however narrow the object");
+  app->add_flag("--both-thumb-sides", c->both_thumb_sides,
+                "Medial planner, palm normal: keep both rolls of each approach even where one puts the "
+                "straight thumb onto the object and its flip does not");
   app->add_option("--d-back", c->d_back,
                   "Back-off distances after first contact [m] (paper: 0 0.025; pitcher handle 0.07 0.08)")
       ->delimiter(',');
@@ -163,6 +167,7 @@ std::string finish_plan_cli(PlanCli* c) {
   o.d_back = c->d_back;
   o.jitter = !c->no_jitter;
   o.rest_against_thumb = !c->no_thumb_rest;
+  o.choose_thumb_side = !c->both_thumb_sides;
   // Zero means "default" above; negative values are passed on so that validation names them.
   if (c->resolution < 0.0) o.resolution = c->resolution;
   if (c->d_thresh < 0.0) o.d_thresh = c->d_thresh;

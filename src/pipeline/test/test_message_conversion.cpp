@@ -249,6 +249,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   r.options.map_smoothing = 7;
   r.options.rest_against_thumb = false;
   r.options.thumb_clearance = 0.1 / 3.0;
+  r.options.choose_thumb_side = false;
   msg::ObjectRequest m;
   ASSERT_TRUE(mg::request_to_message(r, &m).ok());
   EXPECT_EQ(m.source_kind(), msg::ObjectRequest_Constants::SOURCE_BUILTIN);
@@ -268,6 +269,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   EXPECT_EQ(back.options.map_smoothing, 7);
   EXPECT_FALSE(back.options.rest_against_thumb);
   EXPECT_EQ(back.options.thumb_clearance, 0.1 / 3.0);
+  EXPECT_FALSE(back.options.choose_thumb_side);
   EXPECT_FALSE(back.options.d_thresh.has_value());
 }
 

@@ -97,6 +97,26 @@ TEST(Pipeline, NarrowObjectsRestAgainstTheThumbByDefaultAndItIsRecorded) {
   EXPECT_DOUBLE_EQ(rested.params.at("thumb_clearance"), 0.01);
 }
 
+TEST(Pipeline, ThumbSideIsChosenByDefaultAndItIsRecorded) {
+  mg::PlanOptions o;
+  EXPECT_TRUE(o.choose_thumb_side);
+  o.object = "cup";
+  o.resolution = 0.02;
+  o.jobs = 1;
+  mg::PlanResult chosen, both;
+  ASSERT_TRUE(mg::plan(o, &chosen).ok());
+  o.choose_thumb_side = false;
+  ASSERT_TRUE(mg::plan(o, &both).ok());
+  // The cup's handle takes one roll of the side grasps from most azimuths: fewer candidates,
+  // counted as filtered by heuristic 7.
+  EXPECT_LT(chosen.grasps.size(), both.grasps.size());
+  EXPECT_EQ(chosen.counts.generated, both.counts.generated);
+  EXPECT_EQ(chosen.counts.filtered_by_size - both.counts.filtered_by_size,
+            static_cast<std::int64_t>(both.grasps.size() - chosen.grasps.size()));
+  EXPECT_DOUBLE_EQ(chosen.params.at("choose_thumb_side"), 1.0);
+  EXPECT_DOUBLE_EQ(both.params.at("choose_thumb_side"), 0.0);
+}
+
 TEST(Pipeline, ProgressReportsEveryStageInOrder) {
   mg::PlanOptions o;
   o.object = "salt_can";

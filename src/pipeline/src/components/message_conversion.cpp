@@ -266,6 +266,7 @@ Status request_to_message(const PlanRequest& request, msg::ObjectRequest* out) {
   params.emplace_back("min_object_angle", number(o.min_object_angle));
   params.emplace_back("rest_against_thumb", o.rest_against_thumb ? "true" : "false");
   params.emplace_back("thumb_clearance", number(o.thumb_clearance));
+  params.emplace_back("choose_thumb_side", o.choose_thumb_side ? "true" : "false");
   if (!o.d_back.empty()) {
     std::string list;
     for (double d : o.d_back) list += (list.empty() ? "" : ",") + number(d);
@@ -384,6 +385,7 @@ Status request_from_message(const msg::ObjectRequest& in, PlanRequest* out) {
     else if (name == "min_object_angle") ok = dbl(&o.min_object_angle);
     else if (name == "rest_against_thumb") ok = parse_bool(value, &o.rest_against_thumb);
     else if (name == "thumb_clearance") ok = dbl(&o.thumb_clearance);
+    else if (name == "choose_thumb_side") ok = parse_bool(value, &o.choose_thumb_side);
     else if (name == "baseline_spacing") ok = opt(&o.baseline_spacing);
     else if (name == "friction") ok = dbl(&o.friction);
     else if (name == "approach_axis") ok = parse_approach_convention(value, &o.approach_axis);
