@@ -160,7 +160,10 @@ TEST(TimeBudget, CoversTheRobustRankingOfTheTopGrasps) {
   mg::PlanOptions o;
   o.object = "salt_can";
   o.planner = mg::PlannerKind::kSurfaceNormal;
-  o.baseline_spacing = 0.04;  // About 300 candidates, many in force closure.
+  // About 510 candidates, many in force closure: an evaluation of about 0.35 s, so that the 10 %
+  // allowance is not within the scheduling noise of a loaded 2-core machine (at 0.04 m, 160
+  // candidates and a 0.28 s budget, a parallel ctest overshot by 10.4 %).
+  o.baseline_spacing = 0.03;
   o.jobs = 2;
   mg::PlanResult reference;
   mg::Status s;
