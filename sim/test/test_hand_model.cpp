@@ -68,6 +68,12 @@ TEST(HandModel, ThumbReachIsPublishedWithThePalmNormalOnly) {
   // ARMAR-III: thumb_j0 at x = -0.0489, 0.0402 + 0.0588 to the tip; palm centre at x = -0.013.
   const HandModel model = load("armar3_hand.hand.json");
   EXPECT_DOUBLE_EQ(model.description().to_hand_spec(ApproachConvention::kPalmNormal).thumb_reach, 0.135);
+  // The URDF agrees: in the default preshape the thumb's tip lies 0.135 m past the palm centre
+  // along the palm normal.
+  HandKinematics kin(model);
+  const auto& X = kin.link_poses(model.preshape_q(model.spec().default_preshape), Eigen::Isometry3d::Identity());
+  const Eigen::Vector3d n = model.spec().palm_normal_H;
+  EXPECT_NEAR((tip(model, X, "thumb", 0.0588) - model.spec().palm_center_H).dot(n), 0.135, 1e-3);
   EXPECT_DOUBLE_EQ(model.description().to_hand_spec(ApproachConvention::kGraspCenterPoint).thumb_reach, 0.0);
   EXPECT_DOUBLE_EQ(load("parallel_gripper.hand.json").description().to_hand_spec().thumb_reach, 0.0);
 }

@@ -33,9 +33,9 @@ struct HandSpec {
   /// thumb does not run along the approach (the grasp centre point frame, or a hand without such
   /// a thumb): heuristic 7 then leaves every target where its structure put it.
   double thumb_side_room = 0.0;
-  /// How far that thumb runs along the approach past the plane of the palm centre [m] (pad to
-  /// tip of the straight thumb): the stretch of its line heuristic 7's thumb-side choice tests.
-  /// 0 when thumb_side_room is 0.
+  /// How far that thumb, straight, runs along the approach past the plane of the palm centre to
+  /// its tip [m]: the stretch of its line heuristic 7's thumb-side choice tests
+  /// (CandidateGeneratorOptions::choose_thumb_side). 0 when thumb_side_room is 0.
   double thumb_reach = 0.0;
 
   /// True when the hand offers the named preshape.
