@@ -84,6 +84,10 @@ struct PlanOptions {
   /// object where its flipped twin's would not (palm normal approach only;
   /// CandidateGeneratorOptions::choose_thumb_side). False keeps both rolls.
   bool choose_thumb_side = true;
+  /// Medial planner, heuristic 2: judge a three-spike star's symmetry on the spikes averaged over
+  /// adjacent planes (CandidateGeneratorOptions::star_symmetry_over_adjacent_planes). False judges
+  /// each plane's spikes alone.
+  bool star_symmetry_over_adjacent_planes = true;
   /// Number of roll angles alpha_k = 0.125 pi k of the baseline (paper eq. 1: 8).
   int rolls = 8;
   /// Ray spacing of the surface-normal baseline [m]; empty: the paper's 0.01 (0.02 salad bowl).

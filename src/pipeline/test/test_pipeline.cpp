@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <set>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -73,17 +76,25 @@ TEST(Pipeline, ObjectAngleFloorDefaultsToARightAngleAndIsRecorded) {
   EXPECT_DOUBLE_EQ(unfiltered.params.at("min_object_angle_deg"), 0.0);
 }
 
-TEST(Pipeline, NarrowObjectsRestAgainstTheThumbByDefaultAndItIsRecorded) {
+/// Plans `object` with the default options, in which `flag` must be on, and again with it off.
+std::pair<mg::PlanResult, mg::PlanResult> plan_with_and_without(const std::string& object,
+                                                                std::optional<double> resolution,
+                                                                bool mg::PlanOptions::*flag) {
   mg::PlanOptions o;
-  EXPECT_TRUE(o.rest_against_thumb);
-  EXPECT_DOUBLE_EQ(o.thumb_clearance, 0.01);
-  o.object = "prismatic_box";
-  o.resolution = 0.02;
-  o.jobs = 1;
-  mg::PlanResult rested, kept;
-  ASSERT_TRUE(mg::plan(o, &rested).ok());
-  o.rest_against_thumb = false;
-  ASSERT_TRUE(mg::plan(o, &kept).ok());
+  EXPECT_TRUE(o.*flag) << "not on by default";
+  o.object = object;
+  o.resolution = resolution;
+  o.jobs = 2;
+  std::pair<mg::PlanResult, mg::PlanResult> results;
+  EXPECT_TRUE(mg::plan(o, &results.first).ok());
+  o.*flag = false;
+  EXPECT_TRUE(mg::plan(o, &results.second).ok());
+  return results;
+}
+
+TEST(Pipeline, NarrowObjectsRestAgainstTheThumbByDefaultAndItIsRecorded) {
+  EXPECT_DOUBLE_EQ(mg::PlanOptions().thumb_clearance, 0.01);
+  const auto [rested, kept] = plan_with_and_without("prismatic_box", 0.02, &mg::PlanOptions::rest_against_thumb);
   // The 4.9 cm prism is narrower than the ARMAR-III thumb-side room: its targets move.
   ASSERT_EQ(rested.grasps.size(), kept.grasps.size());
   ASSERT_FALSE(kept.grasps.empty());
@@ -98,15 +109,7 @@ TEST(Pipeline, NarrowObjectsRestAgainstTheThumbByDefaultAndItIsRecorded) {
 }
 
 TEST(Pipeline, ThumbSideIsChosenByDefaultAndItIsRecorded) {
-  mg::PlanOptions o;
-  EXPECT_TRUE(o.choose_thumb_side);
-  o.object = "cup";
-  o.resolution = 0.02;
-  o.jobs = 1;
-  mg::PlanResult chosen, both;
-  ASSERT_TRUE(mg::plan(o, &chosen).ok());
-  o.choose_thumb_side = false;
-  ASSERT_TRUE(mg::plan(o, &both).ok());
+  const auto [chosen, both] = plan_with_and_without("cup", 0.02, &mg::PlanOptions::choose_thumb_side);
   // The cup's handle takes one roll of the side grasps from most azimuths: fewer candidates,
   // counted as filtered by heuristic 7.
   EXPECT_LT(chosen.grasps.size(), both.grasps.size());
@@ -115,6 +118,16 @@ TEST(Pipeline, ThumbSideIsChosenByDefaultAndItIsRecorded) {
             static_cast<std::int64_t>(both.grasps.size() - chosen.grasps.size()));
   EXPECT_DOUBLE_EQ(chosen.params.at("choose_thumb_side"), 1.0);
   EXPECT_DOUBLE_EQ(both.params.at("choose_thumb_side"), 0.0);
+}
+
+TEST(Pipeline, StarSymmetryIsJudgedOverAdjacentPlanesByDefaultAndItIsRecorded) {
+  const auto [averaged, per_plane] =
+      plan_with_and_without("prismatic_box", std::nullopt, &mg::PlanOptions::star_symmetry_over_adjacent_planes);
+  // Judged plane by plane, several of the equilateral prism's star planes look symmetric about
+  // one spike alone and get two approaches instead of one per spike.
+  EXPECT_GT(averaged.grasps.size(), per_plane.grasps.size());
+  EXPECT_DOUBLE_EQ(averaged.params.at("star_symmetry_over_adjacent_planes"), 1.0);
+  EXPECT_DOUBLE_EQ(per_plane.params.at("star_symmetry_over_adjacent_planes"), 0.0);
 }
 
 TEST(Pipeline, ProgressReportsEveryStageInOrder) {
