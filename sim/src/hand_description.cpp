@@ -95,6 +95,30 @@ bool read_positive(const json& j, const char* key, double* out, std::string* err
   return true;
 }
 
+/// Reads the optional object `key` of preshape name to a finite length >= 0 [m]; every name must be
+/// one of d's preshapes (parsed before). Leaves `out` untouched when the field is absent.
+bool read_preshape_lengths(const json& j, const char* key, const HandDescription& d,
+                           std::map<std::string, double>* out, std::string* error) {
+  if (!j.contains(key)) return true;
+  if (!j.at(key).is_object()) {
+    *error = std::string("field '") + key + "' must be an object of preshape names to lengths";
+    return false;
+  }
+  out->clear();
+  for (const auto& [name, value] : j.at(key).items()) {
+    if (d.find_preshape(name) == nullptr) {
+      *error = std::string("field '") + key + "': '" + name + "' is not among the preshapes";
+      return false;
+    }
+    if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() < 0.0) {
+      *error = std::string("field '") + key + "': '" + name + "' must be a finite number >= 0";
+      return false;
+    }
+    (*out)[name] = value.get<double>();
+  }
+  return true;
+}
+
 bool read_string(const json& j, const char* key, std::string* out, std::string* error) {
   if (!j.contains(key) || !j.at(key).is_string()) {
     *error = std::string("missing string field '") + key + "'";
@@ -184,6 +208,14 @@ bool parse(const json& j, const std::string& folder, HandDescription* d, std::st
     *error = "default_preshape '" + d->default_preshape + "' is not among the preshapes";
     return false;
   }
+  if (!read_preshape_lengths(j, "largest_end_face_diameter", *d, &d->largest_end_face_diameter, error)) {
+    return false;
+  }
+  d->gcp_largest_end_face_diameter = d->largest_end_face_diameter;
+  if (!read_preshape_lengths(j, "gcp_largest_end_face_diameter", *d, &d->gcp_largest_end_face_diameter,
+                             error)) {
+    return false;
+  }
   if (!j.contains("fingers") || !j.at("fingers").is_array() || j.at("fingers").empty()) {
     *error = "field 'fingers' must be a non-empty array";
     return false;
@@ -243,6 +275,12 @@ double HandDescription::largest_ball_diameter_for(ApproachConvention convention)
                                                               : largest_ball_diameter;
 }
 
+const std::map<std::string, double>& HandDescription::largest_end_face_diameter_for(
+    ApproachConvention convention) const {
+  return convention == ApproachConvention::kGraspCenterPoint ? gcp_largest_end_face_diameter
+                                                              : largest_end_face_diameter;
+}
+
 HandSpec HandDescription::to_hand_spec(ApproachConvention convention) const {
   HandSpec spec;
   spec.name = name;
@@ -252,6 +290,7 @@ HandSpec HandDescription::to_hand_spec(ApproachConvention convention) const {
   spec.palm_center_H = palm_center_H;
   spec.finger_direction_H = finger_direction_H;
   spec.largest_ball_diameter = largest_ball_diameter_for(convention);
+  spec.largest_end_face_diameter = largest_end_face_diameter_for(convention);
   spec.aperture = aperture;
   // With the grasp centre point frame the thumb opens in a V towards the object, not along the
   // approach: no room to rest objects against.

@@ -25,6 +25,8 @@ medial_grasp_sim_test(test_hand_model_errors)
 medial_grasp_sim_test(test_grasp_executor)
 # Largest graspable cylinder / sphere diameter (heuristic 7's hand figure), measured by execution.
 medial_grasp_sim_test(test_largest_ball)
+# Largest graspable end face per preshape (heuristic 7's figure for top grasps along the axis).
+medial_grasp_sim_test(test_largest_end_face)
 # HandCollision's local triangle lists (private header) against FCL's tree search.
 medial_grasp_sim_test(test_hand_collision)
 target_include_directories(test_hand_collision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)

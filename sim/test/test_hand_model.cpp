@@ -78,6 +78,21 @@ TEST(HandModel, ThumbReachIsPublishedWithThePalmNormalOnly) {
   EXPECT_DOUBLE_EQ(load("parallel_gripper.hand.json").description().to_hand_spec().thumb_reach, 0.0);
 }
 
+TEST(HandModel, EndFaceFiguresArePublishedByConvention) {
+  const HandModel model = load("armar3_hand.hand.json");
+  const HandSpec palm = model.description().to_hand_spec(ApproachConvention::kPalmNormal);
+  const HandSpec gcp = model.description().to_hand_spec(ApproachConvention::kGraspCenterPoint);
+  EXPECT_DOUBLE_EQ(palm.largest_end_face_diameter.at("parallel"), 0.025);
+  EXPECT_DOUBLE_EQ(palm.largest_end_face_diameter.at("spherical"), 0.0);
+  EXPECT_DOUBLE_EQ(gcp.largest_end_face_diameter.at("spherical"), 0.035);
+  // Capped by the ball measured under the same convention (0.118 m with the gcp frame).
+  EXPECT_DOUBLE_EQ(gcp.largest_end_face_diameter.at("parallel"), 0.13);
+  EXPECT_DOUBLE_EQ(gcp.end_face_limit("parallel"), 0.118);
+  // A preshape without a figure is limited by the ball alone.
+  EXPECT_DOUBLE_EQ(palm.end_face_limit("power"), 0.10);
+  EXPECT_TRUE(load("parallel_gripper.hand.json").spec().largest_end_face_diameter.empty());
+}
+
 TEST(HandModel, GcpBallDefaultsToThePalmNormalOne) {
   const HandModel model = load("parallel_gripper.hand.json");
   EXPECT_DOUBLE_EQ(model.description().gcp_largest_ball_diameter, model.description().largest_ball_diameter);

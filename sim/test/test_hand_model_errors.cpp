@@ -160,6 +160,28 @@ TEST_F(HandModelErrors, GcpBallDiameterMustBePositive) {
   EXPECT_NE(s.message().find("gcp_largest_ball_diameter"), std::string::npos) << s.message();
 }
 
+TEST_F(HandModelErrors, EndFaceDiameterMustNameAPreshape) {
+  const Status s = load(base() + joint("j", "revolute", "palm", "finger"),
+                        R"(, "largest_end_face_diameter": {"closed": 0.05})");
+  EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
+  EXPECT_NE(s.message().find("largest_end_face_diameter"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("'closed' is not among the preshapes"), std::string::npos) << s.message();
+}
+
+TEST_F(HandModelErrors, EndFaceDiameterMustBeFiniteAndNotNegative) {
+  const Status s = load(base() + joint("j", "revolute", "palm", "finger"),
+                        R"(, "gcp_largest_end_face_diameter": {"open": -0.01})");
+  EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
+  EXPECT_NE(s.message().find("gcp_largest_end_face_diameter"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find(">= 0"), std::string::npos) << s.message();
+}
+
+TEST_F(HandModelErrors, EndFaceDiameterMustBeAnObject) {
+  const Status s = load(base() + joint("j", "revolute", "palm", "finger"), R"(, "largest_end_face_diameter": 0.05)");
+  EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
+  EXPECT_NE(s.message().find("must be an object"), std::string::npos) << s.message();
+}
+
 TEST_F(HandModelErrors, ThumbReachMustBePositive) {
   const Status s = load(base() + joint("j", "revolute", "palm", "finger"), R"(, "thumb_reach": 0)");
   EXPECT_EQ(s.code(), StatusCode::kInvalidInput);

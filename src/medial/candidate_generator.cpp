@@ -25,6 +25,13 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// What heuristic 7 measures for a candidate.
+enum class GraspWidth {
+  kAcross,   ///< The object's width across the approach, against HandSpec::largest_ball_diameter.
+  kRimWall,  ///< A rim grasp: the local wall thickness at Pt.
+  kEndFace,  ///< A grasp along the axis onto an end face: against HandSpec::end_face_limit().
+};
+
 /// One (Pd, Pt, Pr, Pp) before the d_back expansion and the size filter.
 struct Proto {
   Eigen::Vector3d approach;
@@ -36,8 +43,8 @@ struct Proto {
   Heuristic heuristic = Heuristic::kPreferenceDirection;
   int slice = -1;
   std::vector<int> clusters;
-  /// Rim grasp: the width is the local wall thickness.
-  bool local_width = false;
+  /// What heuristic 7 measures the width of and compares it with.
+  GraspWidth width = GraspWidth::kAcross;
   /// Half thickness of the slab the structure was sliced from, along the slicing axis [m]: the
   /// width is the largest over the lines through width_point and width_point +- width_slab (a
   /// line exactly in a face plane, e.g. the top slice of a rim, sees no hit).
@@ -130,7 +137,7 @@ class Generator {
 
   void emit(const Eigen::Vector3d& approach, const Eigen::Vector3d& target,
             const Eigen::Vector3d& width_point, double roll, const std::string& preshape,
-            Heuristic h, int s, std::vector<int> clusters, bool local_width = false) {
+            Heuristic h, int s, std::vector<int> clusters, GraspWidth width = GraspWidth::kAcross) {
     if (!approach.allFinite() || approach.norm() < 1e-9 || !target.allFinite()) return;
     Proto p;
     p.approach = approach.normalized();
@@ -141,7 +148,7 @@ class Generator {
     p.heuristic = h;
     p.slice = s < 0 ? -1 : analysis_.slices[s].index;
     p.clusters = std::move(clusters);
-    p.local_width = local_width;
+    p.width = width;
     p.width_slab = 0.25 * frame_.spacing * frame_.axis;
     protos_.push_back(std::move(p));
   }
@@ -576,10 +583,10 @@ class Generator {
         for (const auto& f : fingers) {
           const double r = roll_for_finger_direction(approach, f);
           emit(approach, target, target, r, preshape_, Heuristic::kTopBottom, s,
-               {static_cast<int>(c)});
+               {static_cast<int>(c)}, GraspWidth::kEndFace);
           if (o_.flip_rolls) {
             emit(approach, target, target, r + M_PI, preshape_, Heuristic::kTopBottom, s,
-                 {static_cast<int>(c)});
+                 {static_cast<int>(c)}, GraspWidth::kEndFace);
           }
         }
         if (!fingers.empty()) return;
@@ -612,9 +619,10 @@ class Generator {
             const Eigen::Vector3d down =
                 o_.rim_along_wall ? wall_direction(order, w, cl, radial, approach) : approach;
             const double r = roll_for_finger_direction(down, radial);
-            emit(down, target, target, r, preshape_, Heuristic::kTopBottom, s, ids, true);
+            emit(down, target, target, r, preshape_, Heuristic::kTopBottom, s, ids, GraspWidth::kRimWall);
             if (o_.flip_rolls) {
-              emit(down, target, target, r + M_PI, preshape_, Heuristic::kTopBottom, s, ids, true);
+              emit(down, target, target, r + M_PI, preshape_, Heuristic::kTopBottom, s, ids,
+                   GraspWidth::kRimWall);
             }
           }
           continue;
@@ -628,8 +636,10 @@ class Generator {
         for (const auto& pre : preshapes) {
           for (int k = 0; k < rolls; ++k) {
             const double r = M_PI * k / rolls;
-            emit(approach, center, center, r, pre, Heuristic::kTopBottom, s, ids);
-            if (o_.flip_rolls) emit(approach, center, center, r + M_PI, pre, Heuristic::kTopBottom, s, ids);
+            emit(approach, center, center, r, pre, Heuristic::kTopBottom, s, ids, GraspWidth::kEndFace);
+            if (o_.flip_rolls) {
+              emit(approach, center, center, r + M_PI, pre, Heuristic::kTopBottom, s, ids, GraspWidth::kEndFace);
+            }
           }
         }
       }
@@ -771,12 +781,16 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
     }
     if (o.size_filter && mesh != nullptr) {
       const Eigen::Vector3d f = finger_direction(p.approach, p.roll);
-      double width = object_width(*mesh, p.local_width ? p.target : p.width_point, f, p.local_width);
-      if (!p.local_width) {
+      const bool rim = p.width == GraspWidth::kRimWall;
+      double width = object_width(*mesh, rim ? p.target : p.width_point, f, rim);
+      if (!rim) {
         width = std::max({width, object_width(*mesh, p.width_point + p.width_slab, f),
                           object_width(*mesh, p.width_point - p.width_slab, f)});
       }
-      if (width > hand.largest_ball_diameter) {
+      const bool end_face = p.width == GraspWidth::kEndFace && o.end_face_limit;
+      const double limit = end_face ? hand.end_face_limit(p.preshape) : hand.largest_ball_diameter;
+      // A limit of 0: the hand closes on no end face in this preshape, however narrow.
+      if (width > limit || (end_face && limit <= 0.0)) {
         out->filtered_by_size += d_back->size();
         continue;
       }
@@ -791,7 +805,8 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
         continue;
       }
     }
-    if (o.rest_against_thumb && hand.thumb_side_room > 0.0 && mesh != nullptr && !p.local_width) {
+    if (o.rest_against_thumb && hand.thumb_side_room > 0.0 && mesh != nullptr &&
+        p.width != GraspWidth::kRimWall) {
       const Eigen::Vector3d f = finger_direction(p.approach, p.roll);
       const double reach = thumb_side_extent(*mesh, box, p.target, p.approach, f, hand.largest_ball_diameter);
       const double shift = hand.thumb_side_room - o.thumb_clearance - reach;

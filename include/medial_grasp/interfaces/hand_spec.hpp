@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,21 @@ struct HandSpec {
   /// its tip [m]: the stretch of its line heuristic 7's thumb-side choice tests
   /// (CandidateGeneratorOptions::choose_thumb_side). 0 when thumb_side_room is 0.
   double thumb_reach = 0.0;
+  /// Largest end face [m], per preshape name, that the hand closes on in force closure when it
+  /// approaches along the axis of an object longer than the hand (heuristic 7's limit for the top
+  /// and bottom grasps along the axis, §II-D.6). A preshape not in the map is limited by
+  /// largest_ball_diameter alone; 0 means the hand, moved this way, closes on no end face in that
+  /// preshape.
+  std::map<std::string, double> largest_end_face_diameter;
+
+  /// Heuristic 7's width limit for an end-face grasp in `preshape` [m]: its
+  /// largest_end_face_diameter entry, capped by largest_ball_diameter; largest_ball_diameter when
+  /// the preshape has no entry.
+  double end_face_limit(const std::string& preshape) const {
+    const auto it = largest_end_face_diameter.find(preshape);
+    if (it == largest_end_face_diameter.end()) return largest_ball_diameter;
+    return it->second < largest_ball_diameter ? it->second : largest_ball_diameter;
+  }
 
   /// True when the hand offers the named preshape.
   bool has_preshape(const std::string& preshape) const {

@@ -37,6 +37,15 @@ struct CandidateGeneratorOptions {
   /// along the slicing axis) exceeds HandSpec::largest_ball_diameter. Needs a mesh; without one
   /// nothing is filtered.
   bool size_filter = true;
+  /// Heuristic 7 for the top and bottom grasps along the axis (§II-D.6; issue 10): their width
+  /// across the end face is compared with HandSpec::end_face_limit() of their preshape, the largest
+  /// end face the hand closes on when moved this way (measured on objects longer than the hand),
+  /// instead of with the largest ball. With the palm normal along the approach the ARMAR-III hand
+  /// closes on no end face wider than 0.025 m, in either preshape: the palm lands on the face and
+  /// the straight thumb lies along the side. A limit of 0 drops every such grasp in that preshape.
+  /// Off: they are compared with the ball, as every other grasp. Part of size_filter (needs it on,
+  /// and a mesh); rim grasps keep their wall-thickness test.
+  bool end_face_limit = true;
   /// Heuristic 7's ray test on the approach line itself (issue 10): drop candidates whose line
   /// through Pt along Pd does not run through the object's interior, counted in
   /// CandidateSet::filtered_by_size. Slices take every medial point into its nearest plane

@@ -88,6 +88,11 @@ struct PlanOptions {
   /// adjacent planes (CandidateGeneratorOptions::star_symmetry_over_adjacent_planes). False judges
   /// each plane's spikes alone.
   bool star_symmetry_over_adjacent_planes = true;
+  /// Medial planner, heuristic 7 for the top and bottom grasps along the axis: compare their width
+  /// with the largest end face the hand closes on in their preshape under the approach convention
+  /// (HandSpec::end_face_limit(), CandidateGeneratorOptions::end_face_limit). False compares them
+  /// with the largest ball, as every other grasp.
+  bool end_face_limit = true;
   /// Number of roll angles alpha_k = 0.125 pi k of the baseline (paper eq. 1: 8).
   int rolls = 8;
   /// Ray spacing of the surface-normal baseline [m]; empty: the paper's 0.01 (0.02 salad bowl).

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -90,6 +91,14 @@ struct HandDescription {
   /// of the palm centre; 0 (absent) when the hand has no such thumb. Published as
   /// HandSpec::thumb_reach under ApproachConvention::kPalmNormal only.
   double thumb_reach = 0.0;
+  /// Optional field `largest_end_face_diameter` (an object of preshape name to metres, each >= 0
+  /// and finite, names among `preshapes`): the largest end face of a cylinder longer than the
+  /// hand that a grasp along its axis closes on in force closure, measured with the palm normal
+  /// along the approach (sim/test/test_largest_end_face.cpp). Empty when absent.
+  std::map<std::string, double> largest_end_face_diameter;
+  /// Optional field `gcp_largest_end_face_diameter`: the same, measured with the grasp centre point
+  /// frame moved along the approach; equal to largest_end_face_diameter when absent.
+  std::map<std::string, double> gcp_largest_end_face_diameter;
   /// Preshape used when a candidate does not name another.
   std::string default_preshape;
   /// Preshapes in file order.
@@ -105,6 +114,8 @@ struct HandDescription {
   HandSpec to_hand_spec(ApproachConvention convention = ApproachConvention::kPalmNormal) const;
   /// largest_ball_diameter or gcp_largest_ball_diameter, by convention [m].
   double largest_ball_diameter_for(ApproachConvention convention) const;
+  /// largest_end_face_diameter or gcp_largest_end_face_diameter, by convention.
+  const std::map<std::string, double>& largest_end_face_diameter_for(ApproachConvention convention) const;
   /// The preshape with this name, or nullptr.
   const HandPreshape* find_preshape(const std::string& preshape) const;
 };

@@ -415,6 +415,43 @@ TEST(CandidateGenerator, SymmetryAxisOnACylinder) {
             2u * 4 * 2 * 2);
 }
 
+TEST(CandidateGenerator, EndFaceGraspsAreComparedWithTheEndFaceFigure) {
+  // The 0.06 m cylinder's top and bottom grasps along the axis: 4 rolls x 2 flips x 2 d_back per
+  // end and preshape. Each preshape's end-face figure decides; side grasps keep the ball.
+  const MeshQuery query(cylinder(0.12));
+  const MedialAxis axis = cylinder_axis(0.03, 0.09);
+  const SliceAnalysis analysis = analyze_slices(axis, slicing());
+  const std::size_t per_preshape = 2u * 4 * 2 * 2;
+  HandSpec h = hand();
+  h.largest_end_face_diameter = {{"parallel", 0.07}, {"spherical", 0.05}};
+  const CandidateSet narrow = generate_candidates(axis, analysis, h, &query, one_roll());
+  EXPECT_EQ(count(narrow, Heuristic::kTopBottom), per_preshape);
+  EXPECT_EQ(narrow.filtered_by_size, per_preshape);
+  for (const auto& c : narrow.candidates) {
+    if (c.heuristic == Heuristic::kTopBottom) {
+      EXPECT_EQ(c.preshape, "parallel");
+    }
+  }
+  EXPECT_EQ(count(narrow, Heuristic::kSymmetryAxis), 7u * 16 * 2 * 2);
+  // 0: no end face at all in that preshape; a preshape without a figure keeps the ball (0.10 m).
+  h.largest_end_face_diameter = {{"spherical", 0.0}};
+  const CandidateSet none = generate_candidates(axis, analysis, h, &query, one_roll());
+  EXPECT_EQ(count(none, Heuristic::kTopBottom), per_preshape);
+  EXPECT_EQ(none.filtered_by_size, per_preshape);
+  // The figure never widens the ball.
+  h.largest_end_face_diameter = {{"parallel", 0.5}, {"spherical", 0.5}};
+  h.largest_ball_diameter = 0.05;
+  EXPECT_EQ(count(generate_candidates(axis, analysis, h, &query, one_roll()), Heuristic::kTopBottom), 0u);
+  // Off: every grasp is compared with the ball.
+  h = hand();
+  h.largest_end_face_diameter = {{"parallel", 0.0}, {"spherical", 0.0}};
+  CandidateGeneratorOptions o = one_roll();
+  o.end_face_limit = false;
+  const CandidateSet off = generate_candidates(axis, analysis, h, &query, o);
+  EXPECT_EQ(count(off, Heuristic::kTopBottom), 2 * per_preshape);
+  EXPECT_EQ(off.filtered_by_size, 0u);
+}
+
 TEST(CandidateGenerator, ThumbGoesOnTheSideAwayFromAHandle) {
   // The cylinder with a handle bar at +x (x 0.04-0.09, |y| <= 0.008, z 0.02-0.10).
   TriangleMesh mesh = cylinder(0.12);

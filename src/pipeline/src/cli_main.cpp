@@ -75,6 +75,7 @@ struct PlanCli {
   bool no_thumb_rest = false;
   bool both_thumb_sides = false;
   bool star_symmetry_per_plane = false;
+  bool no_end_face_limit = false;
   double resolution = 0.0, d_thresh = 0.0, d_cut = 0.0, slice_spacing = 0.0, baseline_spacing = 0.0;
   double min_object_angle_deg = medial_grasp::kSlicePlannerMinObjectAngle * 180.0 / M_PI;
   std::string approach_axis = "palm_normal";
@@ -130,6 +131,10 @@ void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
   app->add_flag("--star-symmetry-per-plane", c->star_symmetry_per_plane,
                 "Medial planner: judge a three-spike star's symmetry (paper section II-D.2) on each plane's "
                 "spikes alone, not on their means over the adjacent planes");
+  app->add_flag("--no-end-face-limit", c->no_end_face_limit,
+                "Medial planner: compare the top and bottom grasps along the axis with the hand's largest ball, "
+                "not with the largest end face it closes on in their preshape (the companion file's "
+                "largest_end_face_diameter)");
   app->add_option("--d-back", c->d_back,
                   "Back-off distances after first contact [m] (paper: 0 0.025; pitcher handle 0.07 0.08)")
       ->delimiter(',');
@@ -173,6 +178,7 @@ std::string finish_plan_cli(PlanCli* c) {
   o.rest_against_thumb = !c->no_thumb_rest;
   o.choose_thumb_side = !c->both_thumb_sides;
   o.star_symmetry_over_adjacent_planes = !c->star_symmetry_per_plane;
+  o.end_face_limit = !c->no_end_face_limit;
   // Zero means "default" above; negative values are passed on so that validation names them.
   if (c->resolution < 0.0) o.resolution = c->resolution;
   if (c->d_thresh < 0.0) o.d_thresh = c->d_thresh;

@@ -245,6 +245,7 @@ void record_params(const PlanOptions& o, double rho, double baseline_spacing, co
     r->params["thumb_clearance"] = o.thumb_clearance;
     r->params["choose_thumb_side"] = o.choose_thumb_side ? 1.0 : 0.0;
     r->params["star_symmetry_over_adjacent_planes"] = o.star_symmetry_over_adjacent_planes ? 1.0 : 0.0;
+    r->params["end_face_limit"] = o.end_face_limit ? 1.0 : 0.0;
   }
   r->param_lists = {{"d_back", d_back}};
   if (!handle_d_back.empty()) r->param_lists["handle_d_back"] = handle_d_back;
@@ -473,6 +474,7 @@ Status candidate_stage(const PlanOptions& options, const LoadedPlan& loaded, con
     go.thumb_clearance = options.thumb_clearance;
     go.choose_thumb_side = options.choose_thumb_side;
     go.star_symmetry_over_adjacent_planes = options.star_symmetry_over_adjacent_planes;
+    go.end_face_limit = options.end_face_limit;
     if (!handle_d_back.empty()) {
       go.handle_d_back = handle_d_back;
       go.handle_box_min = in.paper.handle_box_min;

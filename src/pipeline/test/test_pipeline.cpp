@@ -130,6 +130,21 @@ TEST(Pipeline, StarSymmetryIsJudgedOverAdjacentPlanesByDefaultAndItIsRecorded) {
   EXPECT_DOUBLE_EQ(per_plane.params.at("star_symmetry_over_adjacent_planes"), 0.0);
 }
 
+TEST(Pipeline, EndFacesAreLimitedByDefaultAndItIsRecorded) {
+  const auto [limited, ball] = plan_with_and_without("salt_can", 0.02, &mg::PlanOptions::end_face_limit);
+  // With the palm normal the ARMAR-III hand closes on no end face: the salt can's top and bottom
+  // grasps along its axis go, counted as filtered by heuristic 7; its side grasps stay.
+  std::size_t top_bottom = 0;
+  for (const auto& g : ball.grasps) top_bottom += g.heuristic == "top_bottom";
+  ASSERT_GT(top_bottom, 0u);
+  EXPECT_EQ(limited.grasps.size() + top_bottom, ball.grasps.size());
+  for (const auto& g : limited.grasps) EXPECT_NE(g.heuristic, "top_bottom");
+  EXPECT_EQ(limited.counts.filtered_by_size - ball.counts.filtered_by_size,
+            static_cast<std::int64_t>(top_bottom));
+  EXPECT_DOUBLE_EQ(limited.params.at("end_face_limit"), 1.0);
+  EXPECT_DOUBLE_EQ(ball.params.at("end_face_limit"), 0.0);
+}
+
 TEST(Pipeline, ProgressReportsEveryStageInOrder) {
   mg::PlanOptions o;
   o.object = "salt_can";

@@ -268,6 +268,7 @@ Status request_to_message(const PlanRequest& request, msg::ObjectRequest* out) {
   params.emplace_back("thumb_clearance", number(o.thumb_clearance));
   params.emplace_back("choose_thumb_side", o.choose_thumb_side ? "true" : "false");
   params.emplace_back("star_symmetry_over_adjacent_planes", o.star_symmetry_over_adjacent_planes ? "true" : "false");
+  params.emplace_back("end_face_limit", o.end_face_limit ? "true" : "false");
   if (!o.d_back.empty()) {
     std::string list;
     for (double d : o.d_back) list += (list.empty() ? "" : ",") + number(d);
@@ -388,6 +389,7 @@ Status request_from_message(const msg::ObjectRequest& in, PlanRequest* out) {
     else if (name == "thumb_clearance") ok = dbl(&o.thumb_clearance);
     else if (name == "choose_thumb_side") ok = parse_bool(value, &o.choose_thumb_side);
     else if (name == "star_symmetry_over_adjacent_planes") ok = parse_bool(value, &o.star_symmetry_over_adjacent_planes);
+    else if (name == "end_face_limit") ok = parse_bool(value, &o.end_face_limit);
     else if (name == "baseline_spacing") ok = opt(&o.baseline_spacing);
     else if (name == "friction") ok = dbl(&o.friction);
     else if (name == "approach_axis") ok = parse_approach_convention(value, &o.approach_axis);
