@@ -171,7 +171,7 @@ TEST(DdsComponents, OneServeProcessAnswersTwoPaperObjectsLikePlan) {
   const fs::path dir = temp_dir("one_process");
   Child serve("serve" + dds(211), dir / "serve.log");
   ASSERT_TRUE(serve.wait_for("serving", std::chrono::seconds(30))) << serve.log();
-  for (const std::string object : {"salt_can", "prismatic_box"}) {
+  for (const std::string object : {"salt_can", "cup"}) {
     const fs::path out = dir / ("dds_" + object + ".json");
     const fs::path log = dir / ("request_" + object + ".log");
     ASSERT_EQ(run("request " + object + " " + kPlanOptions + dds(211) + " --timeout 120 --out '" + out.string() + "'", log), 0)
@@ -186,7 +186,7 @@ TEST(DdsComponents, TwoClientsAtOnceAreKeptApartByRequestId) {
   const fs::path dir = temp_dir("two_clients");
   Child serve("serve --workers 2" + dds(216), dir / "serve.log");
   ASSERT_TRUE(serve.wait_for("serving", std::chrono::seconds(30))) << serve.log();
-  const std::vector<std::string> objects{"salt_can", "prismatic_box"};
+  const std::vector<std::string> objects{"salt_can", "cup"};
   std::vector<std::unique_ptr<Child>> clients;
   for (const std::string& object : objects) {
     clients.push_back(std::make_unique<Child>("request " + object + " " + kPlanOptions + dds(216) +

@@ -30,9 +30,12 @@ const pagePath = path.join(outDir, 'salt_can.html');
 const shotPath = path.join(outDir, 'salt_can_viewer.png');
 
 test('viewer page for the salt can', { timeout: 240000 }, async (t) => {
-  // A coarse, fast plan (rho = 2 cm), with the geometry the viewer draws and a robust top 3.
+  // A coarse, fast plan (rho = 2 cm), with the geometry the viewer draws and a robust top 3. Every
+  // side grasp of the salt can closes; --no-end-face-limit keeps its top and bottom grasps, which
+  // fail, so that the page has both kinds to draw and filter.
   execFileSync(cli, ['plan', 'salt_can', '--resolution', '0.02', '--embed-geometry', '--top', '3',
-    '--robust-samples', '5', '--seed', '1', '--quiet', '--out', resultPath], { stdio: 'inherit' });
+    '--robust-samples', '5', '--seed', '1', '--no-end-face-limit', '--quiet', '--out', resultPath],
+  { stdio: 'inherit' });
   execFileSync(cli, ['view', resultPath, '--out', pagePath], { stdio: 'inherit' });
   const result = JSON.parse(fs.readFileSync(resultPath, 'utf8'));
   const total = result.grasps.length;
