@@ -3,6 +3,7 @@
 
 #include "cli_serve.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -380,14 +381,27 @@ int RequestCommand::run() {
       return kExitFailure;
     }
     // The request topic is VOLATILE: a component whose reader matched after the write never saw
-    // it. Send it again (components skip a request id they already have) every second until
-    // --workers evaluators announce that they hold it, which implies the sampler and the analyzer
-    // had it too; then every 2 s until the result is complete, for late collectors.
+    // it. Send it again (components skip a request id they already have) as soon as a further
+    // reader matches, every second until --workers evaluators announce that they hold it, which
+    // implies the sampler and the analyzer had it too, then every 2 s until the result is
+    // complete, and once more at the end if a reader matched since the last send: a collector of
+    // another process that matched late still gets it (the other pieces are TRANSIENT_LOCAL).
     auto last_sent = Clock::now();
+    int matched_at_send = publisher.matched();
     std::unique_lock<std::mutex> lock(mutex);
     while (!done && !g_stop.load() && Clock::now() < deadline) {
       cv.wait_for(lock, std::chrono::milliseconds(50));
-      if (done || Clock::now() - last_sent < std::chrono::seconds(1)) continue;
+      if (done) continue;
+      const int matched = publisher.matched();
+      if (matched > matched_at_send) {
+        lock.unlock();
+        publisher.publish(message);
+        lock.lock();
+        last_sent = Clock::now();
+        matched_at_send = matched;
+        continue;
+      }
+      if (Clock::now() - last_sent < std::chrono::seconds(1)) continue;
       std::size_t holding = 0;
       {
         std::lock_guard<std::mutex> ev_lock(ev_mutex);
@@ -398,6 +412,12 @@ int RequestCommand::run() {
       publisher.publish(message);
       lock.lock();
       last_sent = Clock::now();
+      matched_at_send = std::max(matched_at_send, publisher.matched());
+    }
+    if (done && publisher.matched() > matched_at_send) {
+      lock.unlock();
+      publisher.publish(message);
+      lock.lock();
     }
     if (!done) {
       std::fprintf(stderr, "error: request %s: no complete result within %.1f s\n", request.header.request_id.c_str(),
