@@ -177,7 +177,10 @@ TEST(Pipeline, CancellationAndTimeBudgetReturnPartialResults) {
   EXPECT_TRUE(r.grasps.empty());
 
   o.planner = mg::PlannerKind::kSurfaceNormal;
-  o.time_budget_s = 0.3;
+  // Long enough for the candidates (the load and the ray casting), far too short for evaluating
+  // the baseline's 7808 of them; 2 s under the sanitizers, where a loaded machine took the 0.3 s
+  // before the candidates existed.
+  o.time_budget_s = mg::full_or_sanitized(0.3, 2.0);
   o.jobs = 2;
   const mg::Status s = mg::plan(o, &r);
   EXPECT_EQ(s.code(), mg::StatusCode::kTimeout) << s.message();
