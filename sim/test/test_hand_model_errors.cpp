@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <string>
 
 #include "medial_grasp/sim/hand_model.hpp"
@@ -50,6 +51,14 @@ class HandModelErrors : public ::testing::Test {
   std::string base() const {
     return link("hand_base") + link("palm", "<box size=\"0.01 0.01 0.01\"/>") + link("finger", "<box size=\"0.01 0.01 0.04\"/>") +
            joint("p", "fixed", "hand_base", "palm", false);
+  }
+
+  /// Loads the minimal valid hand with `companion_extra` added to its companion file and expects
+  /// kInvalidInput with a message containing every one of `parts`.
+  void expect_rejected(const std::string& companion_extra, std::initializer_list<const char*> parts) {
+    const Status s = load(base() + joint("j", "revolute", "palm", "finger"), companion_extra);
+    EXPECT_EQ(s.code(), StatusCode::kInvalidInput) << s.to_string();
+    for (const char* part : parts) EXPECT_NE(s.message().find(part), std::string::npos) << s.message();
   }
 
   fs::path dir_;
@@ -161,25 +170,16 @@ TEST_F(HandModelErrors, GcpBallDiameterMustBePositive) {
 }
 
 TEST_F(HandModelErrors, EndFaceDiameterMustNameAPreshape) {
-  const Status s = load(base() + joint("j", "revolute", "palm", "finger"),
-                        R"(, "largest_end_face_diameter": {"closed": 0.05})");
-  EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
-  EXPECT_NE(s.message().find("largest_end_face_diameter"), std::string::npos) << s.message();
-  EXPECT_NE(s.message().find("'closed' is not among the preshapes"), std::string::npos) << s.message();
+  expect_rejected(R"(, "largest_end_face_diameter": {"closed": 0.05})",
+                  {"largest_end_face_diameter", "'closed' is not among the preshapes"});
 }
 
 TEST_F(HandModelErrors, EndFaceDiameterMustBeFiniteAndNotNegative) {
-  const Status s = load(base() + joint("j", "revolute", "palm", "finger"),
-                        R"(, "gcp_largest_end_face_diameter": {"open": -0.01})");
-  EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
-  EXPECT_NE(s.message().find("gcp_largest_end_face_diameter"), std::string::npos) << s.message();
-  EXPECT_NE(s.message().find(">= 0"), std::string::npos) << s.message();
+  expect_rejected(R"(, "gcp_largest_end_face_diameter": {"open": -0.01})", {"gcp_largest_end_face_diameter", ">= 0"});
 }
 
 TEST_F(HandModelErrors, EndFaceDiameterMustBeAnObject) {
-  const Status s = load(base() + joint("j", "revolute", "palm", "finger"), R"(, "largest_end_face_diameter": 0.05)");
-  EXPECT_EQ(s.code(), StatusCode::kInvalidInput);
-  EXPECT_NE(s.message().find("must be an object"), std::string::npos) << s.message();
+  expect_rejected(R"(, "largest_end_face_diameter": 0.05)", {"largest_end_face_diameter", "must be an object"});
 }
 
 TEST_F(HandModelErrors, ThumbReachMustBePositive) {
