@@ -48,6 +48,7 @@ if(BUILD_TESTING)
     set(medial_grasp_cli_file $<TARGET_FILE:medial_grasp_cli>)
   endif()
   add_executable(test_dds_components test_dds_components.cpp)
+  target_include_directories(test_dds_components PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(test_dds_components PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_features(test_dds_components PRIVATE cxx_std_17)
   target_compile_options(test_dds_components PRIVATE -Wall -Wextra -Wpedantic -Werror)
@@ -71,6 +72,7 @@ if(BUILD_TESTING)
   target_link_libraries(dds_burst_peer PRIVATE medial_grasp_interfaces::medial_grasp_dds)
   medial_grasp_configure_target(dds_burst_peer)
   add_executable(test_dds_faults test_dds_faults.cpp)
+  target_include_directories(test_dds_faults PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(test_dds_faults PRIVATE medial_grasp::medial_grasp_components GTest::gtest_main
                         nlohmann_json::nlohmann_json)
   medial_grasp_configure_target(test_dds_faults)
@@ -83,6 +85,7 @@ if(BUILD_TESTING)
 
   # Hostile-input corpus of data/bad/ (issue 9) through the command-line tool.
   add_executable(test_hostile_inputs test_hostile_inputs.cpp)
+  target_include_directories(test_hostile_inputs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(test_hostile_inputs PRIVATE GTest::gtest_main)
   target_compile_definitions(test_hostile_inputs PRIVATE MEDIAL_GRASP_CLI="${medial_grasp_cli_file}"
                              MEDIAL_GRASP_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad"

@@ -25,6 +25,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "scratch_dir.hpp"
+
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
@@ -45,13 +47,6 @@ std::string read_text(const fs::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mg_dds_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
 }
 
 // Runs `medial_grasp <args>` to completion; returns the exit status.
@@ -168,7 +163,8 @@ void expect_each_candidate_once(const fs::path& file) {
 }  // namespace
 
 TEST(DdsComponents, OneServeProcessAnswersTwoPaperObjectsLikePlan) {
-  const fs::path dir = temp_dir("one_process");
+  const test_support::ScratchDir scratch("dds_one_process");
+  const fs::path& dir = scratch.path();
   Child serve("serve" + dds(211), dir / "serve.log");
   ASSERT_TRUE(serve.wait_for("serving", std::chrono::seconds(30))) << serve.log();
   for (const std::string object : {"salt_can", "cup"}) {
@@ -183,7 +179,8 @@ TEST(DdsComponents, OneServeProcessAnswersTwoPaperObjectsLikePlan) {
 }
 
 TEST(DdsComponents, TwoClientsAtOnceAreKeptApartByRequestId) {
-  const fs::path dir = temp_dir("two_clients");
+  const test_support::ScratchDir scratch("dds_two_clients");
+  const fs::path& dir = scratch.path();
   Child serve("serve --workers 2" + dds(216), dir / "serve.log");
   ASSERT_TRUE(serve.wait_for("serving", std::chrono::seconds(30))) << serve.log();
   const std::vector<std::string> objects{"salt_can", "cup"};
@@ -201,7 +198,8 @@ TEST(DdsComponents, TwoClientsAtOnceAreKeptApartByRequestId) {
 TEST(DdsComponents, MeshFileTravelsInlineAndGivesThePlanResult) {
   // The request names the mesh by a path relative to its own directory, which the server's working
   // directory does not have: the server can only plan it from the inline mesh.
-  const fs::path dir = temp_dir("inline_mesh");
+  const test_support::ScratchDir scratch("dds_inline_mesh");
+  const fs::path& dir = scratch.path();
   fs::copy_file(fs::path(MEDIAL_GRASP_TEST_DATA_DIR) / "ycb" / "ycb_005_tomato_soup_can.obj", dir / "can.obj");
   Child serve("serve" + dds(215), dir / "serve.log");
   ASSERT_TRUE(serve.wait_for("serving", std::chrono::seconds(30))) << serve.log();
@@ -218,7 +216,8 @@ TEST(DdsComponents, MeshFileTravelsInlineAndGivesThePlanResult) {
 }
 
 TEST(DdsComponents, OneComponentPerProcessWithThreeEvaluatorsGivesTheSameResult) {
-  const fs::path dir = temp_dir("per_process");
+  const test_support::ScratchDir scratch("dds_per_process");
+  const fs::path& dir = scratch.path();
   Child sampler("serve --components surface_sampler" + dds(212), dir / "sampler.log");
   Child analyzer("serve --components medial_analyzer" + dds(212), dir / "analyzer.log");
   Child e1("serve --components grasp_evaluator --instance ea" + dds(212), dir / "e1.log");
@@ -255,7 +254,8 @@ TEST(DdsComponents, DBackVariantsOfOneApproachAreEvaluatedByOneWorker) {
   // still be split: where an owner meets its helper (help goes from the end of the list) and while
   // the workers have not heard each other yet (measured: 1-3 of 160 runs; 71 of 160 when the hash
   // is taken of each candidate).
-  const fs::path dir = temp_dir("approach_runs");
+  const test_support::ScratchDir scratch("dds_approach_runs");
+  const fs::path& dir = scratch.path();
   const std::string options = std::string("--resolution ") + (MEDIAL_GRASP_SANITIZED ? "0.03" : "0.02") +
                               " --d-back 0 0.025 --seed 5";
   Child pipeline("serve --components surface_sampler,medial_analyzer" + dds(210), dir / "pipeline.log");
@@ -306,7 +306,8 @@ TEST(DdsComponents, DBackVariantsOfOneApproachAreEvaluatedByOneWorker) {
 }
 
 TEST(DdsComponents, EvaluatorKilledMidRequestLosesNothing) {
-  const fs::path dir = temp_dir("kill");
+  const test_support::ScratchDir scratch("dds_kill");
+  const fs::path& dir = scratch.path();
   Child pipeline("serve --components surface_sampler,medial_analyzer" + dds(213), dir / "pipeline.log");
   Child victim("serve --components grasp_evaluator --verbose --instance victim" + dds(213), dir / "victim.log");
   Child e2("serve --components grasp_evaluator --verbose --instance eb" + dds(213), dir / "e2.log");
@@ -333,7 +334,8 @@ TEST(DdsComponents, EvaluatorKilledMidRequestLosesNothing) {
 }
 
 TEST(DdsComponents, EvaluatorFrozenMidRequestDoesNotCorruptTheResult) {
-  const fs::path dir = temp_dir("freeze");
+  const test_support::ScratchDir scratch("dds_freeze");
+  const fs::path& dir = scratch.path();
   Child pipeline("serve --components surface_sampler,medial_analyzer" + dds(214), dir / "pipeline.log");
   Child frozen("serve --components grasp_evaluator --verbose --instance frozen" + dds(214), dir / "frozen.log");
   Child e2("serve --components grasp_evaluator --verbose --instance eb" + dds(214), dir / "e2.log");
@@ -357,7 +359,8 @@ TEST(DdsComponents, EvaluatorFrozenMidRequestDoesNotCorruptTheResult) {
 TEST(DdsComponents, EnforcedSecurityAnswersAnAuthenticatedClientOnly) {
   // serve and request with DDS-Security enforced (PKI-DH, per-topic access, AES-GCM) from a keystore
   // made by scripts/keystore; a client without credentials never matches and times out.
-  const fs::path dir = temp_dir("security");
+  const test_support::ScratchDir scratch("dds_security");
+  const fs::path& dir = scratch.path();
   const fs::path keystore = dir / "keystore";
   const std::string make_keystore = "'" + std::string(MEDIAL_GRASP_KEYSTORE_SCRIPT) + "' create '" +
                                     keystore.string() + "' >'" + (dir / "keystore.log").string() + "' 2>&1";
@@ -390,7 +393,8 @@ TEST(DdsComponents, EvaluatorJoiningMidRequestTakesAShareOfWhatIsLeft) {
   // took 1.3 s after the narrow-phase speed-up of 2026-12-22: the first evaluator did them all.
   const std::string options = std::string("--planner surface-normal --baseline-spacing ") +
                               (MEDIAL_GRASP_SANITIZED ? "0.02" : "0.01") + " --d-back 0 --seed 5";
-  const fs::path dir = temp_dir("join");
+  const test_support::ScratchDir scratch("dds_join");
+  const fs::path& dir = scratch.path();
   Child pipeline("serve --components surface_sampler,medial_analyzer" + dds(218), dir / "pipeline.log");
   Child first("serve --components grasp_evaluator --verbose --instance first" + dds(218), dir / "first.log");
   for (const Child* c : {&pipeline, &first}) {
@@ -418,7 +422,8 @@ TEST(DdsComponents, OctomapFilesTravelInlineAndGiveThePlanResult) {
   // A .bt (binary stream) and an .ot (full stream) made by `scan`, named by paths relative to the
   // client's directory, which the server's working directory does not have: the server can only
   // plan them from the maps in the requests.
-  const fs::path dir = temp_dir("inline_octomap");
+  const test_support::ScratchDir scratch("dds_inline_octomap");
+  const fs::path& dir = scratch.path();
   const std::string in_dir = "cd '" + dir.string() + "' && '" + kCli + "' ";
   auto sh = [&](const std::string& args, const std::string& log) {
     const int status = std::system((in_dir + args + " > " + log + " 2>&1").c_str());
@@ -451,7 +456,8 @@ TEST(DdsComponents, FortyPercentDatagramLossOnTheResultPathLosesNothing) {
   // of every datagram they send: results, heartbeats, repairs, liveness and discovery. Reliable
   // KEEP_ALL results are repaired; a beat lost long enough only makes a peer evaluate a candidate
   // twice, which the collector deduplicates.
-  const fs::path dir = temp_dir("lossy");
+  const test_support::ScratchDir scratch("dds_lossy");
+  const fs::path& dir = scratch.path();
   const std::string udp = dds(220) + " --no-shm";
   Child pipeline("serve --components surface_sampler,medial_analyzer" + udp, dir / "pipeline.log");
   Child e1("serve --components grasp_evaluator --verbose --instance la --test-drop-percent 40" + udp, dir / "e1.log");

@@ -42,6 +42,7 @@
 #include "medial_grasp/interfaces/typed_subscriber.hpp"
 #include "medial_grasp/pipeline/components.hpp"
 #include "medial_grasp/pipeline/message_conversion.hpp"
+#include "scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 namespace dds = medial_grasp::dds;
@@ -59,13 +60,6 @@ std::string read_text(const fs::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mg_faults_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
 }
 
 long long wall_ms() {
@@ -160,7 +154,8 @@ dds::ParticipantOptions test_participant(int domain, bool shared_memory) {
 constexpr int kBurstCount = 10000;
 
 TEST(DdsFaults, BurstOfTenThousandResultsToASlowSubscriberLosesNone) {
-  const fs::path dir = temp_dir("burst");
+  const test_support::ScratchDir scratch("faults_burst");
+  const fs::path& dir = scratch.path();
   dds::Participant participant(test_participant(221, false));
   dds::TypedSubscriber<msg::GraspResultsPubSubType> subscriber(participant, dds::kTopicGraspResults,
                                                                dds::QosProfile::kResults);
@@ -207,7 +202,8 @@ TEST(DdsFaults, AWriteNoSubscriberAcknowledgesIsReportedNotDropped) {
   // A subscriber that stays matched but never takes: its history fills (256), stops
   // acknowledging, the writer's history fills behind it; publish_with_retry gives up after 2 s and
   // the publisher reports which sample it could not write.
-  const fs::path dir = temp_dir("stuck");
+  const test_support::ScratchDir scratch("faults_stuck");
+  const fs::path& dir = scratch.path();
   dds::Participant participant(test_participant(223, false));
   dds::TypedSubscriber<msg::GraspResultsPubSubType> subscriber(participant, dds::kTopicGraspResults,
                                                                dds::QosProfile::kResults);
@@ -239,7 +235,8 @@ struct StatusEvent {
 
 TEST(DdsFaults, FrozenSamplerIsReportedWithinItsStatusDeadline) {
   constexpr int kDomain = 224;
-  const fs::path dir = temp_dir("sigstop");
+  const test_support::ScratchDir scratch("faults_sigstop");
+  const fs::path& dir = scratch.path();
   // UDP only: over shared memory, the frozen sampler stops draining the domain's shared-memory
   // discovery port and a writer to that port waits for Fast DDS's 1 s port health check, which
   // once delayed the monitor's (on-time) status by 0.77 s.
@@ -326,7 +323,8 @@ TEST(DdsFaults, FrozenSamplerIsReportedWithinItsStatusDeadline) {
 TEST(DdsFaults, KilledEvaluatorIsDetectedWithinOneAndAHalfLeases) {
   constexpr int kDomain = 222;
   constexpr int kLeaseMs = 1000;  // serve's default --worker-lease-ms
-  const fs::path dir = temp_dir("kill");
+  const test_support::ScratchDir scratch("faults_kill");
+  const fs::path& dir = scratch.path();
   const std::string d = dds_flags(kDomain);
   Child pipeline(cli("serve --components surface_sampler,medial_analyzer" + d), dir / "pipeline.log");
   Child victim(cli("serve --components grasp_evaluator --verbose --instance victim" + d), dir / "victim.log");
@@ -391,7 +389,8 @@ TEST(DdsFaults, KilledEvaluatorIsDetectedWithinOneAndAHalfLeases) {
 TEST(DdsFaults, DeadEvaluatorsResultThatOnlyTheEvaluatorsGotReachesTheCollector) {
   constexpr int kDomain = 225;
   constexpr double kGhostEpsilon = 0.0421;  // Marks the ghost's outcome in the result file.
-  const fs::path dir = temp_dir("lost");
+  const test_support::ScratchDir scratch("faults_lost");
+  const fs::path& dir = scratch.path();
   const std::string d = dds_flags(kDomain);
   Child pipeline(cli("serve --components surface_sampler,medial_analyzer,grasp_evaluator --workers 2 --verbose" + d),
                  dir / "pipeline.log");

@@ -27,6 +27,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scratch_dir.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -146,16 +148,10 @@ Run run_cli(const std::vector<std::string>& args, const fs::path& cwd, const fs:
   return r;
 }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mg_hostile_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 // Runs one case and checks the contract; `bytes` is the size the memory bound is computed from.
 void check_case(const Case& c, const fs::path& file, std::uintmax_t bytes) {
-  const fs::path work = fresh_dir(c.label);
+  const test_support::ScratchDir scratch("hostile_" + c.label);
+  const fs::path& work = scratch.path();
   const fs::path out_dir = work / "out";
   fs::create_directories(out_dir);
   std::vector<std::string> args{"plan"};
@@ -237,17 +233,15 @@ constexpr std::size_t kBig = std::size_t{8} << 20;
 
 class Generated : public ::testing::Test {
  protected:
-  void SetUp() override { dir_ = fresh_dir("generated"); }
-  void TearDown() override { fs::remove_all(dir_); }
   // Writes `text` to a file, runs it, checks the contract.
   void expect_rejected(const std::string& name, const std::string& text, const std::string& mode,
                        const std::vector<std::string>& needles) {
-    const fs::path file = dir_ / name;
+    const fs::path file = dir_.path() / name;
     std::ofstream(file, std::ios::binary) << text;
     Case c{file.string(), mode, needles, {}, label_of(name, {})};
     check_case(c, file, text.size());
   }
-  fs::path dir_;
+  test_support::ScratchDir dir_{"hostile_generated"};
 };
 
 const char* kTetra = "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\n";
@@ -305,7 +299,7 @@ TEST_F(Generated, DeeplyNestedUrdf) {
   std::string json = text.str();
   const std::string from = "\"gripper.urdf\"";
   json.replace(json.find(from), from.size(), "\"deep.urdf\"");
-  std::ofstream(dir_ / "deep.hand.json") << json;
+  std::ofstream(dir_.path() / "deep.hand.json") << json;
   expect_rejected("deep.urdf", xml, "hand", {"nested deeper than"});
 }
 

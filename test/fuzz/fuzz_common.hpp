@@ -12,17 +12,25 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 
 namespace medial_grasp::fuzz {
 
-/// A scratch folder unique to this process (removed at exit is not needed: /tmp).
+/// A scratch folder unique to this process, removed when the fuzzer exits normally (a crash leaves
+/// it, with the input that crashed in libFuzzer's own artifact file).
 inline const std::filesystem::path& scratch_dir() {
-  static const std::filesystem::path dir = [] {
-    const auto d = std::filesystem::temp_directory_path() / ("mg_fuzz_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
+  // Never destroyed, so that the exit handler can still read it.
+  static const std::filesystem::path* const dir = [] {
+    const auto* d =
+        new std::filesystem::path(std::filesystem::temp_directory_path() / ("mg_fuzz_" + std::to_string(::getpid())));
+    std::filesystem::create_directories(*d);
+    std::atexit([] {
+      std::error_code ignored;
+      std::filesystem::remove_all(scratch_dir(), ignored);
+    });
     return d;
   }();
-  return dir;
+  return *dir;
 }
 
 /// Writes `size` bytes to scratch_dir()/name and returns the path.

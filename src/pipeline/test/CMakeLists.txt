@@ -11,6 +11,7 @@ function(medial_grasp_pipeline_test name)
   target_compile_definitions(${name} PRIVATE
     MEDIAL_GRASP_TEST_DATA_DIR="${MEDIAL_GRASP_INCLUDE_ROOT}/../test/data"
     MEDIAL_GRASP_CLI="$<TARGET_FILE:medial_grasp_cli>")
+  target_include_directories(${name} PRIVATE ${MEDIAL_GRASP_INCLUDE_ROOT}/../test/support)
   medial_grasp_configure_target(${name})
   add_dependencies(${name} medial_grasp_cli)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 1800)

@@ -8,6 +8,7 @@
 
 #include "medial_grasp/pipeline/atomic_file.hpp"
 #include "medial_grasp/pipeline/result_json.hpp"
+#include "scratch_dir.hpp"
 #include "synthetic_result.hpp"
 
 namespace mg = medial_grasp;
@@ -15,12 +16,6 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 namespace {
-
-fs::path temp_dir() {
-  const fs::path dir = fs::temp_directory_path() / ("mg_result_json_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
 
 mg::Status parse(const Json& doc) {
   mg::PlanResult out;
@@ -161,13 +156,15 @@ TEST(ResultJson, WriterRefusesNonFiniteNumbers) {
   mg::PlanResult r = test_support::synthetic_result(false);
   r.grasps[0].epsilon = std::nan("");
   EXPECT_THROW(mg::result_to_json(r), std::invalid_argument);
-  const fs::path path = temp_dir() / "nan.json";
+  const test_support::ScratchDir scratch("result_json_nan");
+  const fs::path path = scratch.path() / "nan.json";
   EXPECT_EQ(mg::write_result_file(path.string(), r).code(), mg::StatusCode::kInternal);
   EXPECT_FALSE(fs::exists(path));
 }
 
 TEST(ResultFile, WritesAtomicallyAndReadsBack) {
-  const fs::path dir = temp_dir();
+  const test_support::ScratchDir scratch("result_file");
+  const fs::path& dir = scratch.path();
   const fs::path path = dir / "r.json";
   ASSERT_TRUE(mg::write_result_file(path.string(), test_support::synthetic_result(true)).ok());
   mg::PlanResult back;
@@ -178,11 +175,11 @@ TEST(ResultFile, WritesAtomicallyAndReadsBack) {
   EXPECT_EQ(files, 1u) << "temporary file left behind";
   EXPECT_EQ(mg::read_result_file((dir / "missing.json").string(), &back).code(), mg::StatusCode::kIoError);
   EXPECT_EQ(mg::read_result_file(dir.string(), &back).code(), mg::StatusCode::kIoError);
-  fs::remove_all(dir);
 }
 
 TEST(AtomicFile, FailureLeavesTheOldFileAndNoTemporary) {
-  const fs::path dir = temp_dir();
+  const test_support::ScratchDir scratch("atomic_file");
+  const fs::path& dir = scratch.path();
   const fs::path path = dir / "keep.txt";
   ASSERT_TRUE(mg::write_file_atomically(path.string(), "old").ok());
   const mg::Status s = mg::write_file_atomically_with(path.string(), [](const std::string& temp) {
@@ -196,7 +193,6 @@ TEST(AtomicFile, FailureLeavesTheOldFileAndNoTemporary) {
   EXPECT_EQ(content, "old");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
   EXPECT_EQ(mg::write_file_atomically((dir / "no_such_dir" / "x").string(), "x").code(), mg::StatusCode::kIoError);
-  fs::remove_all(dir);
 }
 
 }  // namespace
