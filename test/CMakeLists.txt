@@ -62,8 +62,10 @@ if(BUILD_TESTING)
   # `plan`, every candidate once, nothing lost when an evaluator dies or freezes) holds on a loaded
   # machine too; a lease that runs out under load only makes a peer redo work, which the collector
   # deduplicates. The tests that measure lease and deadline times (test_dds_faults) run alone.
+  # COST: they start first, so that their one-at-a-time chain (200 s in the sanitizer build) runs
+  # beside the other tests instead of after them on one core (a fresh clone has no cost data).
   gtest_discover_tests(test_dds_components DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
-                       PROPERTIES TIMEOUT 300 RESOURCE_LOCK medial_grasp_dds_components)
+                       PROPERTIES TIMEOUT 300 RESOURCE_LOCK medial_grasp_dds_components COST 1000)
 
   # Faults and load over DDS (issue 9): burst to a slow subscriber, frozen sampler, killed
   # evaluator, a dead evaluator's result only the evaluators got; DDS domains 221-229.
