@@ -25,6 +25,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "child_process.hpp"
 #include "scratch_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -32,6 +33,8 @@ using Json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+
+using test_support::read_text;
 
 #ifndef MEDIAL_GRASP_SANITIZED
 #define MEDIAL_GRASP_SANITIZED 0
@@ -42,13 +45,6 @@ const std::string kCli = MEDIAL_GRASP_CLI;
 const std::string kPlanOptions = std::string("--resolution ") + (MEDIAL_GRASP_SANITIZED ? "0.03" : "0.02") +
                                  " --d-back 0 --seed 5";
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Runs `medial_grasp <args>` to completion; returns the exit status.
 int run(const std::string& args, const fs::path& log) {
   const std::string cmd = "'" + kCli + "' " + args + " >'" + log.string() + "' 2>&1";
@@ -56,73 +52,10 @@ int run(const std::string& args, const fs::path& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// A `medial_grasp` child process with stdout and stderr in `log`.
-class Child {
+// A `medial_grasp <args>` child process with stdout and stderr in `log`.
+class Child : public test_support::ChildProcess {
  public:
-  Child(const std::string& args, const fs::path& log) : log_(log) {
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      const std::string cmd = "exec '" + kCli + "' " + args + " >'" + log.string() + "' 2>&1";
-      ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-  }
-  ~Child() {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGCONT);
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
-  pid_t pid() const { return pid_; }
-  std::string log() const { return read_text(log_); }
-  // Waits until the log contains `text` `count` times.
-  bool wait_for(const std::string& text, std::chrono::seconds timeout, int count = 1) const {
-    const auto deadline = Clock::now() + timeout;
-    while (Clock::now() < deadline) {
-      if (occurrences(text) >= count) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return false;
-  }
-  int occurrences(const std::string& text) const {
-    const std::string s = log();
-    int n = 0;
-    for (std::size_t p = s.find(text); p != std::string::npos; p = s.find(text, p + 1)) ++n;
-    return n;
-  }
-  void signal(int sig) const { ::kill(pid_, sig); }
-  // Waits for the exit; returns the exit status (-1 on timeout or a signal).
-  int wait(std::chrono::seconds timeout) {
-    const auto deadline = Clock::now() + timeout;
-    while (Clock::now() < deadline) {
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        exited_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return -1;
-  }
-  // SIGINT, then the exit status.
-  int interrupt() {
-    signal(SIGINT);
-    return wait(std::chrono::seconds(20));
-  }
-  // SIGKILL and reap.
-  void kill_now() {
-    signal(SIGKILL);
-    wait(std::chrono::seconds(10));
-  }
-
- private:
-  fs::path log_;
-  pid_t pid_ = -1;
-  bool exited_ = false;
+  Child(const std::string& args, const fs::path& log) : ChildProcess("'" + kCli + "' " + args, log) {}
 };
 
 // The result document without its timings (timing_s and each grasp's time_ms).

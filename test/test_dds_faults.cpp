@@ -42,6 +42,7 @@
 #include "medial_grasp/interfaces/typed_subscriber.hpp"
 #include "medial_grasp/pipeline/components.hpp"
 #include "medial_grasp/pipeline/message_conversion.hpp"
+#include "child_process.hpp"
 #include "scratch_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -52,15 +53,10 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+using test_support::read_text;
+
 const std::string kCli = MEDIAL_GRASP_CLI;
 const std::string kBurstPeer = MEDIAL_GRASP_BURST_PEER;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 long long wall_ms() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
@@ -71,71 +67,7 @@ double ms_since(Clock::time_point t0, Clock::time_point t1) {
   return std::chrono::duration<double, std::milli>(t1 - t0).count();
 }
 
-// A child process running `command` (a program and its arguments, shell-quoted by the caller)
-// with stdout and stderr in `log`.
-class Child {
- public:
-  Child(const std::string& command, const fs::path& log) : log_(log) {
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      const std::string cmd = "exec " + command + " >'" + log.string() + "' 2>&1";
-      ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-  }
-  ~Child() {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGCONT);
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
-  std::string log() const { return read_text(log_); }
-  int occurrences(const std::string& text) const {
-    const std::string s = log();
-    int n = 0;
-    for (std::size_t p = s.find(text); p != std::string::npos; p = s.find(text, p + 1)) ++n;
-    return n;
-  }
-  bool wait_for(const std::string& text, std::chrono::seconds timeout, int count = 1) const {
-    const auto deadline = Clock::now() + timeout;
-    while (Clock::now() < deadline) {
-      if (occurrences(text) >= count) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return false;
-  }
-  void signal(int sig) const { ::kill(pid_, sig); }
-  // Waits for the exit; the exit status, or -1 on timeout or death by a signal.
-  int wait(std::chrono::seconds timeout) {
-    const auto deadline = Clock::now() + timeout;
-    while (Clock::now() < deadline) {
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        exited_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return -1;
-  }
-  int interrupt() {
-    signal(SIGINT);
-    return wait(std::chrono::seconds(20));
-  }
-  void kill_now() {
-    signal(SIGKILL);
-    wait(std::chrono::seconds(10));
-  }
-
- private:
-  fs::path log_;
-  pid_t pid_ = -1;
-  bool exited_ = false;
-};
+using Child = test_support::ChildProcess;
 
 std::string cli(const std::string& args) { return "'" + kCli + "' " + args; }
 std::string dds_flags(int domain) { return " --localhost --domain " + std::to_string(domain); }

@@ -27,6 +27,7 @@
 
 #include <gtest/gtest.h>
 
+#include "child_process.hpp"
 #include "scratch_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -97,13 +98,6 @@ struct Run {
   std::string out, err;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Runs the CLI in `cwd` with stdout/stderr captured to files in `capture`; kills it after 120 s.
 Run run_cli(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& capture) {
   const fs::path out = capture / "stdout.txt", err = capture / "stderr.txt";
@@ -143,8 +137,8 @@ Run run_cli(const std::vector<std::string>& args, const fs::path& cwd, const fs:
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
   r.max_rss_kib = usage.ru_maxrss;
-  r.out = slurp(out);
-  r.err = slurp(err);
+  r.out = test_support::read_text(out);
+  r.err = test_support::read_text(err);
   return r;
 }
 

@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "child_process.hpp"  // read_text
 
 namespace test_support {
 
@@ -20,13 +20,6 @@ struct RunResult {
   std::string out;
   std::string err;
 };
-
-inline std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// Runs `medial_grasp <args>` in `dir` (arguments are passed to the shell as given).
 inline RunResult run_cli(const std::string& args, const std::filesystem::path& dir) {
