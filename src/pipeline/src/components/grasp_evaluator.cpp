@@ -39,6 +39,7 @@
 #include "../evaluator.hpp"
 #include "../stages.hpp"
 #include "component_common.hpp"
+#include "component_failure.hpp"
 #include "medial_grasp/interfaces/typed_publisher.hpp"
 #include "medial_grasp/interfaces/typed_subscriber.hpp"
 #include "medial_grasp/interfaces/write_retry.hpp"
@@ -661,17 +662,7 @@ class GraspEvaluator final : public Component {
   }
 
   void fail(const MessageHeader& header, const Status& status) {
-    log_warning(name(), status.to_string());
-    PlannerStatusInfo info;
-    info.header = header;
-    info.header.seq = ++seq_;
-    info.state = PlannerState::kFailed;
-    info.stage = "evaluation";
-    info.errors.push_back(status.to_string());
-    msg::PlannerStatus m;
-    status_to_message(info, &m);
-    const Status published = status_out_->publish(m);
-    if (!published.ok()) log_warning(name(), "cannot report the failure: " + published.to_string());
+    publish_failure(name(), "evaluation", header, ++seq_, status, status_out_.get());
   }
 
   // ---- Lease thread -------------------------------------------------------------------------

@@ -16,6 +16,7 @@
 
 #include "../stages.hpp"
 #include "component_common.hpp"
+#include "component_failure.hpp"
 #include "medial_grasp/interfaces/typed_publisher.hpp"
 #include "medial_grasp/interfaces/typed_subscriber.hpp"
 
@@ -85,16 +86,7 @@ class MedialAnalyzer final : public Component {
   };
 
   void fail(const MessageHeader& header, const Status& status) {
-    log_warning(name(), status.to_string());
-    PlannerStatusInfo info;
-    info.header = header;
-    info.header.seq = ++seq_;
-    info.state = PlannerState::kFailed;
-    info.stage = "medial_analysis";
-    info.errors.push_back(status.to_string());
-    msg::PlannerStatus m;
-    status_to_message(info, &m);
-    status_->publish(m);
+    publish_failure(name(), "medial_analysis", header, ++seq_, status, status_.get());
   }
 
   void on_request(const msg::ObjectRequest& m) {

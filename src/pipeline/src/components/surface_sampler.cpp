@@ -11,6 +11,7 @@
 
 #include "../stages.hpp"
 #include "component_common.hpp"
+#include "component_failure.hpp"
 #include "component_health.hpp"
 #include "medial_grasp/interfaces/typed_publisher.hpp"
 #include "medial_grasp/interfaces/typed_subscriber.hpp"
@@ -67,17 +68,7 @@ class SurfaceSampler final : public Component {
 
  private:
   void fail(const MessageHeader& header, const Status& status) {
-    log_warning(name(), status.to_string());
-    PlannerStatusInfo info;
-    info.header = header;
-    info.header.seq = ++seq_;
-    info.state = PlannerState::kFailed;
-    info.stage = "sampling";
-    info.errors.push_back(status.to_string());
-    msg::PlannerStatus m;
-    status_to_message(info, &m);
-    const Status published = status_->publish(m);
-    if (!published.ok()) log_warning(name(), "cannot report the failure: " + published.to_string());
+    publish_failure(name(), "sampling", header, ++seq_, status, status_.get());
   }
 
   void handle(const msg::ObjectRequest& m) {
