@@ -13,35 +13,19 @@
 #include "medial_grasp/sim/dynamic_closing.hpp"
 #include "medial_grasp/sim/dynamic_hold.hpp"
 #include "medial_grasp/sim/grasp_executor.hpp"
+#include "cylinder_grasp_test.hpp"
 #include "test_shapes.hpp"
 
 namespace medial_grasp {
 namespace {
 
-const std::string kModels = MEDIAL_GRASP_MODELS_SOURCE_DIR;
-
-class DynamicHoldTest : public ::testing::Test {
+class DynamicHoldTest : public test::CylinderGraspTest {
  protected:
-  void SetUp() override {
-    const Status s = HandModel::load(kModels + "/armar3_hand.hand.json", &hand_);
-    ASSERT_TRUE(s.ok()) << s.to_string();
-    mesh_ = test::cylinder_mesh(0.03, 0.15);
-    object_ = std::make_unique<GraspObject>(mesh_, Eigen::Vector3d(0, 0, 0.075), 0.0822, "cylinder");
-  }
   /// The executor test's side power grasp around the cylinder axis.
   GraspResult power_grasp() const {
-    GraspCandidate c;
-    c.id = 7;
-    c.approach_O = Eigen::Vector3d(-1, 0, 0);
-    c.target_O = Eigen::Vector3d(0, 0, 0.075);
-    c.roll = M_PI / 2;
-    c.preshape = "power";
     GraspExecutor executor(hand_, *object_);
-    return executor.execute(c);
+    return executor.execute(power_candidate());
   }
-  HandModel hand_;
-  TriangleMesh mesh_;
-  std::unique_ptr<GraspObject> object_;
 };
 
 /// Test runtime: a shorter horizon than the documented 1 s (DynamicHoldOptions' default, run by

@@ -10,36 +10,13 @@
 
 #include "medial_grasp/sim/grasp_executor.hpp"
 #include "medial_grasp/sim/hand_kinematics.hpp"
+#include "cylinder_grasp_test.hpp"
 #include "test_shapes.hpp"
 
 namespace medial_grasp {
 namespace {
 
-const std::string kModels = MEDIAL_GRASP_MODELS_SOURCE_DIR;
-
-class ExecutorTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const Status s = HandModel::load(kModels + "/armar3_hand.hand.json", &hand_);
-    ASSERT_TRUE(s.ok()) << s.to_string();
-    mesh_ = test::cylinder_mesh(0.03, 0.15);
-    object_ = std::make_unique<GraspObject>(mesh_, Eigen::Vector3d(0, 0, 0.075), 0.0822, "cylinder");
-  }
-  /// Side power grasp: palm towards -x, fingers horizontal (roll pi/2) around the cylinder axis.
-  GraspCandidate power_candidate() const {
-    GraspCandidate c;
-    c.id = 7;
-    c.approach_O = Eigen::Vector3d(-1, 0, 0);
-    c.target_O = Eigen::Vector3d(0, 0, 0.075);
-    c.roll = M_PI / 2;
-    c.preshape = "power";
-    c.d_back = 0.0;
-    return c;
-  }
-  HandModel hand_;
-  TriangleMesh mesh_;
-  std::unique_ptr<GraspObject> object_;
-};
+class ExecutorTest : public test::CylinderGraspTest {};
 
 std::string finger_of(const std::string& link) { return link.substr(0, link.find('_')); }
 
