@@ -29,6 +29,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # the result file, the pictures and Table I.
 add_library(medial_grasp SHARED
   src/atomic_file.cpp
+  src/plan_result.cpp
   src/progress.cpp
   src/result_json.cpp
   src/render.cpp

@@ -252,4 +252,11 @@ struct PlanResult {
   GeometryRecord geometry;
 };
 
+/// One line for people: "<object> <planner>: N candidates, M force closure (P %) in T s" over the
+/// evaluated candidates and the total time, then `context` (e.g. " over DDS"). When no candidate
+/// is left it adds why from the counts: how many the heuristics generated and heuristic 7 dropped
+/// (its size limits and the thumb's side), or that no structure gave one, with the clusters by
+/// structure class.
+std::string summary_line(const PlanResult& result, const std::string& context = "");
+
 }  // namespace medial_grasp

@@ -261,11 +261,7 @@ struct PlanCommand {
       const int rc = report(mg::render_figure(result, mg::FigureView::kFig7, image), "");
       if (rc != 0) return rc;
     }
-    const auto& n = result.counts;
-    std::printf("%s %s: %lld candidates, %lld force closure (%.1f %%) in %.2f s%s%s\n", result.object.name.c_str(),
-                result.planner.c_str(), static_cast<long long>(n.evaluated), static_cast<long long>(n.force_closure),
-                n.evaluated > 0 ? 100.0 * static_cast<double>(n.force_closure) / static_cast<double>(n.evaluated) : 0.0,
-                result.timing_s.total, partial ? " -- " : "", partial ? status.message().c_str() : "");
+    std::printf("%s%s%s\n", mg::summary_line(result).c_str(), partial ? " -- " : "", partial ? status.message().c_str() : "");
     if (partial) {
       // The (partial) result was written: a warning, and exit 1 so scripts notice.
       logger(false)->warn("{}", status.message());

@@ -442,11 +442,7 @@ int RequestCommand::run() {
     }
   }
   if (!quiet) {
-    const auto& n = result.counts;
-    std::printf("%s %s: %lld candidates, %lld force closure (%.1f %%) in %.2f s over DDS\n", result.object.name.c_str(),
-                result.planner.c_str(), static_cast<long long>(n.evaluated), static_cast<long long>(n.force_closure),
-                n.evaluated > 0 ? 100.0 * static_cast<double>(n.force_closure) / static_cast<double>(n.evaluated) : 0.0,
-                result.timing_s.total);
+    std::printf("%s\n", summary_line(result, " over DDS").c_str());
   }
   return 0;
 }

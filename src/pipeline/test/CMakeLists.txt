@@ -18,6 +18,7 @@ function(medial_grasp_pipeline_test name)
 endfunction()
 
 medial_grasp_pipeline_test(test_result_json)
+medial_grasp_pipeline_test(test_plan_result)
 medial_grasp_pipeline_test(test_render)
 medial_grasp_pipeline_test(test_reference_epsilon)
 medial_grasp_pipeline_test(test_table)
