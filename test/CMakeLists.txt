@@ -47,6 +47,18 @@ if(BUILD_TESTING)
   else()
     set(medial_grasp_cli_file $<TARGET_FILE:medial_grasp_cli>)
   endif()
+
+  # The held-out test objects of issue 10 (scripts/heldout_objects) are closed meshes that load
+  # without a warning and plan.
+  find_program(PYTHON3_EXECUTABLE python3)
+  if(PYTHON3_EXECUTABLE)
+    add_test(NAME heldout_objects_load
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_heldout_objects.sh
+                     ${MEDIAL_GRASP_REPO_ROOT}/scripts/heldout_objects ${medial_grasp_cli_file}
+                     ${CMAKE_CURRENT_BINARY_DIR}/heldout_objects_work)
+    set_tests_properties(heldout_objects_load PROPERTIES TIMEOUT 300)
+  endif()
+
   add_executable(test_dds_components test_dds_components.cpp)
   target_include_directories(test_dds_components PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(test_dds_components PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
