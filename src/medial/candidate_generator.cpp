@@ -860,42 +860,56 @@ double object_width(const MeshQuery& mesh, const Eigen::Vector3d& point,
 CandidateSet generate_candidates(const MedialAxis& medial_axis, const SliceAnalysis& analysis,
                                  const HandSpec& hand, const MeshQuery* mesh,
                                  const CandidateGeneratorOptions& options) {
+  return generate_candidates(medial_axis, std::vector<const SliceAnalysis*>{&analysis}, hand, mesh, options);
+}
+
+CandidateSet generate_candidates(const MedialAxis& medial_axis, const std::vector<const SliceAnalysis*>& analyses,
+                                 const HandSpec& hand, const MeshQuery* mesh,
+                                 const CandidateGeneratorOptions& options) {
   check_generator_options(options);
   CandidateSet out;
-  auto start = std::chrono::steady_clock::now();
-  Generator generator(medial_axis, analysis, hand, mesh, options);
-  auto protos = generator.run();
-  out.stage_seconds["generation"] += seconds_since(start);
-  finish(std::move(protos), hand, mesh, options, &out);
+  std::vector<Proto> all;
+  for (const SliceAnalysis* analysis : analyses) {
+    if (analysis == nullptr) throw std::invalid_argument("generate_candidates: a slice analysis is null");
+    const auto start = std::chrono::steady_clock::now();
+    Generator generator(medial_axis, *analysis, hand, mesh, options);
+    auto protos = generator.run();
+    out.stage_seconds["generation"] += seconds_since(start);
+    all.insert(all.end(), std::make_move_iterator(protos.begin()), std::make_move_iterator(protos.end()));
+  }
+  finish(std::move(all), hand, mesh, options, &out);
   return out;
 }
 
 CandidateSet plan_medial_grasps(const MedialAxis& medial_axis, const HandSpec& hand,
                                 const MeshQuery* mesh, const MedialPlannerOptions& options) {
   check_generator_options(options.generation);
-  CandidateSet out;
   if (medial_axis.centers.empty()) {
+    CandidateSet out;
     out.status = Status(StatusCode::kDegenerate, "plan_medial_grasps: the medial axis is empty");
     return out;
   }
   std::vector<Eigen::Vector3d> axes{options.slicing.axis};
-  if (options.automatic_axes) axes = principal_axes(medial_axis);
-  std::vector<Proto> all;
+  if (options.automatic_axes) {
+    axes = principal_axes(medial_axis);
+  } else if (options.long_axis) {
+    if (const auto lying = lying_long_axis(medial_axis, options.slicing.axis)) axes.push_back(*lying);
+  }
+  std::vector<SliceAnalysis> analyses;
+  analyses.reserve(axes.size());
   for (const auto& axis : axes) {
     SliceAnalysisOptions slicing = options.slicing;
     slicing.axis = axis;
-    const SliceAnalysis analysis = analyze_slices(medial_axis, slicing);
-    out.stage_seconds["slicing"] += analysis.timings.slicing;
-    out.stage_seconds["mst"] += analysis.timings.mst;
-    out.stage_seconds["classification"] += analysis.timings.classification;
-    auto start = std::chrono::steady_clock::now();
-    Generator generator(medial_axis, analysis, hand, mesh, options.generation);
-    auto protos = generator.run();
-    out.stage_seconds["generation"] += seconds_since(start);
-    all.insert(all.end(), std::make_move_iterator(protos.begin()),
-               std::make_move_iterator(protos.end()));
+    analyses.push_back(analyze_slices(medial_axis, slicing));
   }
-  finish(std::move(all), hand, mesh, options.generation, &out);
+  std::vector<const SliceAnalysis*> pointers;
+  for (const auto& a : analyses) pointers.push_back(&a);
+  CandidateSet out = generate_candidates(medial_axis, pointers, hand, mesh, options.generation);
+  for (const auto& a : analyses) {
+    out.stage_seconds["slicing"] += a.timings.slicing;
+    out.stage_seconds["mst"] += a.timings.mst;
+    out.stage_seconds["classification"] += a.timings.classification;
+  }
   if (out.candidates.empty()) {
     out.status = Status(StatusCode::kDegenerate,
                         "plan_medial_grasps: no candidate survived (" +

@@ -543,21 +543,52 @@ SliceAnalysis analyze_slices(const MedialAxis& medial_axis, const SliceAnalysisO
   return result;
 }
 
-std::vector<Eigen::Vector3d> principal_axes(const MedialAxis& medial_axis) {
+namespace {
+
+/// Covariance of the finite medial centres; false for fewer than three.
+bool centre_covariance(const MedialAxis& medial_axis, Eigen::Matrix3d* cov) {
   std::vector<Eigen::Vector3d> pts;
   for (const auto& p : medial_axis.centers) {
     if (p.allFinite()) pts.push_back(p);
   }
-  if (pts.size() < 3) return {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  if (pts.size() < 3) return false;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& p : pts) mean += p;
   mean /= static_cast<double>(pts.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
+  *cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : pts) *cov += (p - mean) * (p - mean).transpose();
+  return true;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> principal_axes(const MedialAxis& medial_axis) {
+  Eigen::Matrix3d cov;
+  if (!centre_covariance(medial_axis, &cov)) {
+    return {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
   std::vector<Eigen::Vector3d> axes;
   for (int i = 2; i >= 0; --i) axes.push_back(solver.eigenvectors().col(i).normalized());
   return axes;
+}
+
+std::optional<Eigen::Vector3d> lying_long_axis(const MedialAxis& medial_axis, const Eigen::Vector3d& slicing_axis,
+                                               double min_variance_ratio, double min_angle) {
+  Eigen::Matrix3d cov;
+  if (!slicing_axis.allFinite() || slicing_axis.norm() < 1e-12 || !centre_covariance(medial_axis, &cov)) {
+    return std::nullopt;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+  const Eigen::Vector3d variances = solver.eigenvalues();  // increasing
+  if (!(variances(2) > 0.0) || variances(2) < min_variance_ratio * variances(1)) return std::nullopt;
+  Eigen::Vector3d axis = solver.eigenvectors().col(2).normalized();
+  const double cos_angle = std::min(1.0, std::abs(axis.dot(slicing_axis.normalized())));
+  if (std::acos(cos_angle) < min_angle) return std::nullopt;
+  Eigen::Index largest = 0;
+  axis.cwiseAbs().maxCoeff(&largest);
+  if (axis(largest) < 0.0) axis = -axis;
+  return axis;
 }
 
 }  // namespace medial_grasp

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Usage: check_heldout_objects.sh SCRIPT CLI WORKDIR — runs scripts/heldout_objects into WORKDIR and
-# plans each object it writes with `medial_grasp plan` at 2 cm: every file must load without a
+# Usage: check_heldout_objects.sh SCRIPT CLI WORKDIR — runs scripts/heldout_objects into WORKDIR for
+# both sets and plans each object it writes with `medial_grasp plan` at 2 cm: every file must load without a
 # warning (the loader reports open, non-manifold or duplicated geometry) and plan with exit 0. The
 # script itself refuses to write a mesh that is open, inconsistently wound or inside out.
 set -euo pipefail
@@ -8,8 +8,9 @@ script=$1 cli=$2 work=$3
 rm -rf "$work"
 mkdir -p "$work"
 "$script" "$work/objects"
+"$script" --set 2 "$work/objects"
 count=0
-for obj in "$work"/objects/heldout_*.obj; do
+for obj in "$work"/objects/heldout_*.obj "$work"/objects/heldout2_*.obj; do
   name=$(basename "$obj" .obj)
   if ! "$cli" plan "$obj" --resolution 0.02 --jobs 1 --out "$work/$name.json" >"$work/$name.out" 2>"$work/$name.err"; then
     echo "$name: plan failed"; cat "$work/$name.err"; exit 1
@@ -19,8 +20,8 @@ for obj in "$work"/objects/heldout_*.obj; do
   fi
   count=$((count + 1))
 done
-if ((count != 8)); then
-  echo "expected 8 held-out objects, got $count"; exit 1
+if ((count != 16)); then
+  echo "expected 16 held-out objects (two sets of 8), got $count"; exit 1
 fi
 echo "held-out objects: $count closed meshes that load and plan"
 rm -rf "$work"

@@ -190,6 +190,11 @@ struct MedialPlannerOptions {
   /// Automatic slicing orientation (the paper's future work): slice along each principal axis of
   /// the medial points and merge the candidates; otherwise slice along slicing.axis only.
   bool automatic_axes = false;
+  /// Also slice along lying_long_axis() when the object is elongated and lies across the slicing
+  /// axis, and merge those planes' candidates with the support planes' (our extension, issue 10;
+  /// ignored with automatic_axes). An upright or round object gives no such axis and the same
+  /// candidates as without it.
+  bool long_axis = true;
 };
 
 /// Candidates from the structures of one slice analysis (paper §II-D heuristics 1-7). `medial_axis`
@@ -201,8 +206,16 @@ CandidateSet generate_candidates(const MedialAxis& medial_axis, const SliceAnaly
                                  const HandSpec& hand, const MeshQuery* mesh,
                                  const CandidateGeneratorOptions& options = {});
 
+/// Candidates from several slice analyses of one medial axis (one per slicing axis), merged before
+/// heuristic 7 and the d_back expansion, so that ids are dense over all of them and a grasp two
+/// analyses propose is kept once. A null analysis throws std::invalid_argument, as bad options do.
+CandidateSet generate_candidates(const MedialAxis& medial_axis, const std::vector<const SliceAnalysis*>& analyses,
+                                 const HandSpec& hand, const MeshQuery* mesh,
+                                 const CandidateGeneratorOptions& options = {});
+
 /// The medial-axis planner: analyze_slices() then generate_candidates(), along options.slicing.axis
-/// or (automatic_axes) each principal axis of the medial points. An empty medial axis gives status
+/// (and lying_long_axis() with long_axis) or (automatic_axes) each principal axis of the medial
+/// points. An empty medial axis gives status
 /// kDegenerate and no candidates. Stage times "slicing", "mst", "classification", "generation",
 /// "size_filter" are summed over the axes.
 CandidateSet plan_medial_grasps(const MedialAxis& medial_axis, const HandSpec& hand,

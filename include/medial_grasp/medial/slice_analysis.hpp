@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -222,5 +224,25 @@ SliceAnalysis analyze_slices(const MedialAxis& medial_axis, const SliceAnalysisO
 /// Principal axes (unit, by decreasing variance) of the medial centres, for slicing along every
 /// principal axis (the paper's future work). Fewer than 3 points give the object axes x, y, z.
 std::vector<Eigen::Vector3d> principal_axes(const MedialAxis& medial_axis);
+
+/// lying_long_axis(): least ratio of the first to the second principal variance of the medial
+/// centres for an object to count as elongated (its principal spread twice the next).
+constexpr double kLongAxisVarianceRatio = 4.0;
+/// lying_long_axis(): least angle [rad] between the principal axis and the slicing axis for an
+/// elongated object to count as lying (45 deg).
+constexpr double kLongAxisMinAngle = M_PI / 4.0;
+
+/// The axis to slice a lying elongated object along (our extension, issue 10): the first principal
+/// axis of the medial centres, when its variance is at least `min_variance_ratio` times the
+/// second's and it makes at least `min_angle` [rad] with `slicing_axis` (object frame, non-zero).
+/// The paper slices parallel to the support plane (§II-C.1), which suits the upright objects it
+/// tests; a capsule or a can lying on its side then has a line for a medial axis, cut into one or
+/// two preference directions along it, and the symmetry-axis elements that heuristic 3 (§II-D.3)
+/// grasps round it only appear in planes perpendicular to it. Sign: the largest component is
+/// positive. Empty for fewer than three finite centres, a round or flat spread, an axis near
+/// `slicing_axis`, or a zero `slicing_axis`.
+std::optional<Eigen::Vector3d> lying_long_axis(const MedialAxis& medial_axis, const Eigen::Vector3d& slicing_axis,
+                                               double min_variance_ratio = kLongAxisVarianceRatio,
+                                               double min_angle = kLongAxisMinAngle);
 
 }  // namespace medial_grasp

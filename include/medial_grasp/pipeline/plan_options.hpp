@@ -93,6 +93,11 @@ struct PlanOptions {
   /// (HandSpec::end_face_limit(), CandidateGeneratorOptions::end_face_limit). False compares them
   /// with the largest ball, as every other grasp.
   bool end_face_limit = true;
+  /// Medial planner: also slice a lying elongated object along its long axis and merge those
+  /// planes' candidates (lying_long_axis(), MedialPlannerOptions::long_axis; our extension, issue
+  /// 10). Upright and round objects, every paper object and real scan among them, give no such
+  /// axis and are planned as without it. The recorded slices are the support planes' alone.
+  bool long_axis_slicing = true;
   /// Number of roll angles alpha_k = 0.125 pi k of the baseline (paper eq. 1: 8).
   int rolls = 8;
   /// Ray spacing of the surface-normal baseline [m]; empty: the paper's 0.01 (0.02 salad bowl).

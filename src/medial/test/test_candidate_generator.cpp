@@ -853,6 +853,7 @@ TEST(CandidateGenerator, AutomaticAxesMergeCandidates) {
   ts::add_segment(&axis, {-0.05, 0, 0.03}, {0.05, 0, 0.03}, 0.03, 0.03, kStep);
   MedialPlannerOptions p;
   p.slicing.rho = kRho;
+  p.long_axis = false;
   const auto fixed = plan_medial_grasps(axis, hand(), nullptr, p);
   EXPECT_EQ(count(fixed, Heuristic::kSymmetryAxis), 0u);
   p.automatic_axes = true;
@@ -865,6 +866,65 @@ TEST(CandidateGenerator, AutomaticAxesMergeCandidates) {
       EXPECT_NEAR(c.approach_O.x(), 0.0, 1e-9);
     }
   }
+}
+
+TEST(CandidateGenerator, LyingCylinderIsAlsoSlicedAlongItsLongAxis) {
+  // A cylinder 0.06 across lying along x: its medial axis is a line 3 cm above the support, one
+  // preference direction in the support planes. By default the planner slices along x as well and
+  // grasps round the line (heuristic 3), with every approach perpendicular to it.
+  MedialAxis axis;
+  ts::add_segment(&axis, {-0.05, 0, 0.03}, {0.05, 0, 0.03}, 0.03, 0.03, kStep);
+  MedialPlannerOptions p;
+  p.slicing.rho = kRho;
+  EXPECT_TRUE(p.long_axis);
+  const auto both = plan_medial_grasps(axis, hand(), nullptr, p);
+  p.long_axis = false;
+  const auto support_only = plan_medial_grasps(axis, hand(), nullptr, p);
+  EXPECT_EQ(count(support_only, Heuristic::kSymmetryAxis), 0u);
+  EXPECT_GT(count(support_only, Heuristic::kPreferenceDirection), 0u);
+  EXPECT_GT(count(both, Heuristic::kSymmetryAxis), 0u);
+  EXPECT_EQ(count(both, Heuristic::kPreferenceDirection), count(support_only, Heuristic::kPreferenceDirection));
+  bool from_above = false;
+  for (const auto& c : both.candidates) {
+    if (c.heuristic != Heuristic::kSymmetryAxis) continue;
+    EXPECT_NEAR(c.approach_O.x(), 0.0, 1e-9);
+    from_above |= c.approach_O.z() < -0.99;  // 32 azimuths: within 5.6 degrees of -z
+  }
+  EXPECT_TRUE(from_above);
+  expect_dense_ids(both);
+}
+
+TEST(CandidateGenerator, UprightCylinderGetsNoLongAxis) {
+  MedialAxis axis;
+  ts::add_segment(&axis, {0, 0, 0.02}, {0, 0, 0.12}, 0.03, 0.03, kStep);
+  MedialPlannerOptions p;
+  p.slicing.rho = kRho;
+  const auto with = plan_medial_grasps(axis, hand(), nullptr, p);
+  p.long_axis = false;
+  const auto without = plan_medial_grasps(axis, hand(), nullptr, p);
+  ASSERT_GT(with.candidates.size(), 0u);
+  ASSERT_EQ(with.candidates.size(), without.candidates.size());
+  for (std::size_t i = 0; i < with.candidates.size(); ++i) {
+    EXPECT_TRUE(with.candidates[i].approach_O.isApprox(without.candidates[i].approach_O));
+    EXPECT_TRUE(with.candidates[i].target_O.isApprox(without.candidates[i].target_O));
+  }
+}
+
+TEST(CandidateGenerator, SeveralAnalysesAreMergedOnce) {
+  // The same analysis passed twice proposes every grasp twice; heuristic 7 keeps each once.
+  const LongBox box;
+  const CandidateSet once = box.candidates(hand(), one_roll());
+  const CandidateSet twice =
+      generate_candidates(box.axis, {&box.analysis, &box.analysis}, hand(), &box.query, one_roll());
+  ASSERT_EQ(twice.candidates.size(), once.candidates.size());
+  EXPECT_EQ(twice.generated, once.generated);
+  for (std::size_t i = 0; i < once.candidates.size(); ++i) {
+    EXPECT_TRUE(twice.candidates[i].approach_O.isApprox(once.candidates[i].approach_O));
+    EXPECT_DOUBLE_EQ(twice.candidates[i].roll, once.candidates[i].roll);
+  }
+  expect_dense_ids(twice);
+  EXPECT_THROW(generate_candidates(box.axis, {&box.analysis, nullptr}, hand(), &box.query, one_roll()),
+               std::invalid_argument);
 }
 
 TEST(CandidateGenerator, ObjectWidthByRayCasting) {

@@ -322,5 +322,62 @@ TEST(SliceAnalysis, SlicesAMedialAxisAlongAnyAxis) {
   EXPECT_THROW(analyze_slices(axis, o), std::invalid_argument);
 }
 
+/// Medial centres on a rectangle a x b in the plane through the origin spanned by unit u and v,
+/// on a 5 mm grid: variances a^2 / 12 along u and b^2 / 12 along v.
+MedialAxis sheet(const Eigen::Vector3d& u, double a, const Eigen::Vector3d& v, double b) {
+  MedialAxis axis;
+  for (double s = -a / 2; s <= a / 2 + 1e-9; s += 0.005) {
+    for (double t = -b / 2; t <= b / 2 + 1e-9; t += 0.005) {
+      axis.centers.push_back(s * u + t * v + Eigen::Vector3d(0, 0, 0.03));
+      axis.radii.push_back(0.02);
+    }
+  }
+  return axis;
+}
+
+TEST(LyingLongAxis, ALyingLineIsItsOwnLongAxis) {
+  const Eigen::Vector3d d = Eigen::Vector3d(-1, 0.2, 0).normalized();
+  const auto axis = lying_long_axis(sheet(d, 0.12, Eigen::Vector3d::UnitZ(), 0.0), Eigen::Vector3d::UnitZ());
+  ASSERT_TRUE(axis.has_value());
+  EXPECT_NEAR(std::abs(axis->dot(d)), 1.0, 1e-9);
+  EXPECT_GT(axis->x(), 0.0);  // the sign makes the largest component positive: -d
+  EXPECT_LT(axis->y(), 0.0);
+  EXPECT_NEAR(axis->norm(), 1.0, 1e-12);
+}
+
+TEST(LyingLongAxis, AnUprightOrTiltedLessThan45DegreesObjectHasNone) {
+  EXPECT_FALSE(lying_long_axis(sheet(Eigen::Vector3d::UnitZ(), 0.12, Eigen::Vector3d::UnitX(), 0.0),
+                               Eigen::Vector3d::UnitZ()));
+  const Eigen::Vector3d at_40 = Eigen::Vector3d(std::sin(40.0 * M_PI / 180), 0, std::cos(40.0 * M_PI / 180));
+  EXPECT_FALSE(lying_long_axis(sheet(at_40, 0.12, Eigen::Vector3d::UnitY(), 0.0), Eigen::Vector3d::UnitZ()));
+  const Eigen::Vector3d at_50 = Eigen::Vector3d(std::sin(50.0 * M_PI / 180), 0, std::cos(50.0 * M_PI / 180));
+  EXPECT_TRUE(lying_long_axis(sheet(at_50, 0.12, Eigen::Vector3d::UnitY(), 0.0), Eigen::Vector3d::UnitZ()));
+  // The slicing axis is whatever the caller slices along: the same line lies across x.
+  EXPECT_TRUE(lying_long_axis(sheet(Eigen::Vector3d::UnitZ(), 0.12, Eigen::Vector3d::UnitX(), 0.0),
+                              Eigen::Vector3d::UnitX()));
+}
+
+TEST(LyingLongAxis, ASpreadLessThanTwiceTheNextHasNone) {
+  // Variances a^2 / 12 and b^2 / 12: a ratio of (a / b)^2 against the threshold of 4.
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
+  EXPECT_FALSE(lying_long_axis(sheet(x, 0.10, y, 0.10), z));  // a square: round
+  EXPECT_FALSE(lying_long_axis(sheet(x, 0.10, y, 0.06), z));  // ratio 2.8
+  EXPECT_TRUE(lying_long_axis(sheet(x, 0.10, y, 0.04), z));   // ratio 6.3
+  EXPECT_FALSE(lying_long_axis(sheet(x, 0.10, y, 0.04), z, 7.0));
+}
+
+TEST(LyingLongAxis, TooFewPointsOrAZeroAxisGiveNone) {
+  MedialAxis two;
+  two.centers = {{0, 0, 0.03}, {0.1, 0, 0.03}};
+  two.radii = {0.02, 0.02};
+  EXPECT_FALSE(lying_long_axis(two, Eigen::Vector3d::UnitZ()));
+  two.centers.emplace_back(std::nan(""), 0.0, 0.0);
+  two.radii.push_back(0.02);
+  EXPECT_FALSE(lying_long_axis(two, Eigen::Vector3d::UnitZ()));  // the NaN centre is skipped
+  const MedialAxis line = sheet(Eigen::Vector3d::UnitX(), 0.12, Eigen::Vector3d::UnitY(), 0.0);
+  EXPECT_FALSE(lying_long_axis(line, Eigen::Vector3d::Zero()));
+  EXPECT_FALSE(lying_long_axis(line, Eigen::Vector3d(std::nan(""), 0, 1)));
+}
+
 }  // namespace
 }  // namespace medial_grasp

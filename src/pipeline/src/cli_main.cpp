@@ -76,6 +76,7 @@ struct PlanCli {
   bool both_thumb_sides = false;
   bool star_symmetry_per_plane = false;
   bool no_end_face_limit = false;
+  bool no_long_axis = false;
   double resolution = 0.0, d_thresh = 0.0, d_cut = 0.0, slice_spacing = 0.0, baseline_spacing = 0.0;
   double min_object_angle_deg = medial_grasp::kSlicePlannerMinObjectAngle * 180.0 / M_PI;
   std::string approach_axis = "palm_normal";
@@ -135,6 +136,9 @@ void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
                 "Medial planner: compare the top and bottom grasps along the axis with the hand's largest ball, "
                 "not with the largest end face it closes on in their preshape (the companion file's "
                 "largest_end_face_diameter)");
+  app->add_flag("--no-long-axis", c->no_long_axis,
+                "Medial planner: slice parallel to the support plane only, also for an elongated object lying on it "
+                "(by default such an object is sliced along its long axis as well)");
   app->add_option("--d-back", c->d_back,
                   "Back-off distances after first contact [m] (paper: 0 0.025; pitcher handle 0.07 0.08)")
       ->delimiter(',');
@@ -179,6 +183,7 @@ std::string finish_plan_cli(PlanCli* c) {
   o.choose_thumb_side = !c->both_thumb_sides;
   o.star_symmetry_over_adjacent_planes = !c->star_symmetry_per_plane;
   o.end_face_limit = !c->no_end_face_limit;
+  o.long_axis_slicing = !c->no_long_axis;
   // Zero means "default" above; negative values are passed on so that validation names them.
   if (c->resolution < 0.0) o.resolution = c->resolution;
   if (c->d_thresh < 0.0) o.d_thresh = c->d_thresh;

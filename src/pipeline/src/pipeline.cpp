@@ -246,6 +246,7 @@ void record_params(const PlanOptions& o, double rho, double baseline_spacing, co
     r->params["choose_thumb_side"] = o.choose_thumb_side ? 1.0 : 0.0;
     r->params["star_symmetry_over_adjacent_planes"] = o.star_symmetry_over_adjacent_planes ? 1.0 : 0.0;
     r->params["end_face_limit"] = o.end_face_limit ? 1.0 : 0.0;
+    r->params["long_axis_slicing"] = o.long_axis_slicing ? 1.0 : 0.0;
   }
   r->param_lists = {{"d_back", d_back}};
   if (!handle_d_back.empty()) r->param_lists["handle_d_back"] = handle_d_back;
@@ -435,7 +436,10 @@ Status medial_axis_stage(const PlanOptions& options, const LoadedPlan& loaded, c
   return Status();
 }
 
-SliceAnalysis slice_stage(const PlanOptions& options, const LoadedPlan& loaded, const MedialAxis& axis) {
+namespace {
+
+/// The slice analysis options of a plan (paper §II-C), along the support normal.
+SliceAnalysisOptions slice_options(const PlanOptions& options, const LoadedPlan& loaded) {
   const double rho = loaded.rho;
   SliceAnalysisOptions so;
   so.rho = rho;
@@ -445,7 +449,13 @@ SliceAnalysis slice_stage(const PlanOptions& options, const LoadedPlan& loaded, 
   so.k1 = options.k1;
   so.k2 = options.k2;
   so.k3 = options.k3;
-  return analyze_slices(axis, so);
+  return so;
+}
+
+}  // namespace
+
+SliceAnalysis slice_stage(const PlanOptions& options, const LoadedPlan& loaded, const MedialAxis& axis) {
+  return analyze_slices(axis, slice_options(options, loaded));
 }
 
 void record_slice_counts(const SliceAnalysis& analysis, PlanCounts* counts) {
@@ -480,7 +490,17 @@ Status candidate_stage(const PlanOptions& options, const LoadedPlan& loaded, con
       go.handle_box_min = in.paper.handle_box_min;
       go.handle_box_max = in.paper.handle_box_max;
     }
-    *set = generate_candidates(axis, *analysis, spec, &*in.query, go);
+    std::vector<const SliceAnalysis*> analyses{analysis};
+    SliceAnalysis along_long_axis;
+    if (options.long_axis_slicing) {
+      if (const auto long_axis = lying_long_axis(axis, analysis->frame.axis)) {
+        SliceAnalysisOptions so = slice_options(options, loaded);
+        so.axis = *long_axis;
+        along_long_axis = analyze_slices(axis, so);
+        analyses.push_back(&along_long_axis);
+      }
+    }
+    *set = generate_candidates(axis, analyses, spec, &*in.query, go);
   } else {
     Status s = detail::other_planner_candidates(options, axis, spec, *in.query, loaded.baseline_spacing, d_back, set);
     if (!s.ok()) return s;

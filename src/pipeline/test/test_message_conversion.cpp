@@ -252,6 +252,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   r.options.choose_thumb_side = false;
   r.options.star_symmetry_over_adjacent_planes = false;
   r.options.end_face_limit = false;
+  r.options.long_axis_slicing = false;
   msg::ObjectRequest m;
   ASSERT_TRUE(mg::request_to_message(r, &m).ok());
   EXPECT_EQ(m.source_kind(), msg::ObjectRequest_Constants::SOURCE_BUILTIN);
@@ -274,6 +275,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   EXPECT_FALSE(back.options.choose_thumb_side);
   EXPECT_FALSE(back.options.star_symmetry_over_adjacent_planes);
   EXPECT_FALSE(back.options.end_face_limit);
+  EXPECT_FALSE(back.options.long_axis_slicing);
   EXPECT_FALSE(back.options.d_thresh.has_value());
 }
 

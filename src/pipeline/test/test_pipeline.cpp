@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <set>
 #include <string>
@@ -18,6 +19,7 @@
 #include "medial_grasp/perception/paper_objects.hpp"
 #include "medial_grasp/pipeline/pipeline.hpp"
 #include "medial_grasp/pipeline/result_json.hpp"
+#include "scratch_dir.hpp"
 
 namespace mg = medial_grasp;
 namespace fs = std::filesystem;
@@ -143,6 +145,52 @@ TEST(Pipeline, EndFacesAreLimitedByDefaultAndItIsRecorded) {
             static_cast<std::int64_t>(top_bottom));
   EXPECT_DOUBLE_EQ(limited.params.at("end_face_limit"), 1.0);
   EXPECT_DOUBLE_EQ(ball.params.at("end_face_limit"), 0.0);
+}
+
+TEST(Pipeline, UprightObjectsGetNoLongAxisSlicing) {
+  const auto [with, without] = plan_with_and_without("salt_can", 0.02, &mg::PlanOptions::long_axis_slicing);
+  ASSERT_FALSE(with.grasps.empty());
+  ASSERT_EQ(with.grasps.size(), without.grasps.size());
+  for (std::size_t i = 0; i < with.grasps.size(); ++i) {
+    EXPECT_TRUE(with.grasps[i].approach.isApprox(without.grasps[i].approach));
+    EXPECT_EQ(with.grasps[i].force_closure, without.grasps[i].force_closure);
+  }
+  EXPECT_DOUBLE_EQ(with.params.at("long_axis_slicing"), 1.0);
+  EXPECT_DOUBLE_EQ(without.params.at("long_axis_slicing"), 0.0);
+}
+
+TEST(Pipeline, ALyingCanIsAlsoGraspedRoundItsLongAxis) {
+  // The salt can's mesh read with x up: it lies on its side. Slicing parallel to the support
+  // alone, no circle or symmetry-axis grasp approaches from above; sliced along its long axis
+  // as well, heuristic 3 grasps round it, from above too.
+  test_support::ScratchDir dir("pipeline_lying");
+  const mg::TriangleMesh& mesh = mg::paper_object("salt_can").mesh;
+  const std::string path = (dir.path() / "salt_can_lying.obj").string();
+  {
+    std::ofstream out(path);
+    for (const auto& v : mesh.vertices) out << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
+    for (const auto& f : mesh.faces) out << "f " << f[0] + 1 << ' ' << f[1] + 1 << ' ' << f[2] + 1 << '\n';
+  }
+  mg::PlanOptions o;
+  o.object = path;
+  o.up = "x";
+  o.resolution = 0.02;
+  o.jobs = 2;
+  mg::PlanResult with, without;
+  ASSERT_TRUE(mg::plan(o, &with).ok());
+  o.long_axis_slicing = false;
+  ASSERT_TRUE(mg::plan(o, &without).ok());
+  const auto round_from_above = [](const mg::PlanResult& r) {
+    std::size_t n = 0;
+    for (const auto& g : r.grasps) {
+      n += (g.heuristic == "symmetry_axis" || g.heuristic == "circle") && g.approach.z() < -0.9;
+    }
+    return n;
+  };
+  EXPECT_EQ(round_from_above(without), 0u);
+  EXPECT_GT(round_from_above(with), 0u);
+  EXPECT_GT(with.grasps.size(), without.grasps.size());
+  EXPECT_GT(with.counts.force_closure, without.counts.force_closure);
 }
 
 TEST(Pipeline, ProgressReportsEveryStageInOrder) {
