@@ -50,6 +50,12 @@ struct TableRow {
   std::int64_t candidates = 0;
   std::int64_t force_closure = 0;
   double fc_percent = 0.0;
+  /// Force-closure grasps with no hand link below the support plane (GraspRecord::touches_support
+  /// false), and their percentage of the evaluated candidates: what would be left if the support
+  /// were an obstacle. The evaluator, as the paper's, has no table; it only flags the grasps that
+  /// reach through it.
+  std::int64_t clear_force_closure = 0;
+  double clear_fc_percent = 0.0;
   /// The paper's candidates and force-closure percentage for this planner (-1 when none: the grid
   /// planner and objects outside the paper).
   double paper_candidates = -1.0;

@@ -190,6 +190,10 @@ Status run_table(const TableOptions& options, std::vector<TableRow>* rows,
       row.candidates = result.counts.evaluated;
       row.force_closure = result.counts.force_closure;
       row.fc_percent = row.candidates > 0 ? 100.0 * static_cast<double>(row.force_closure) / static_cast<double>(row.candidates) : 0.0;
+      for (const GraspRecord& g : result.grasps) row.clear_force_closure += g.force_closure && !g.touches_support;
+      row.clear_fc_percent = row.candidates > 0 ? 100.0 * static_cast<double>(row.clear_force_closure) /
+                                                      static_cast<double>(row.candidates)
+                                                : 0.0;
       row.fc_per_cpu_second = row.cpu_seconds > 0.0 ? static_cast<double>(row.force_closure) / row.cpu_seconds : 0.0;
       row.distinct_force_closure = static_cast<std::int64_t>(count_distinct_force_closure(result.grasps, options.distinct));
       row.time_to_10_fc_s = time_to_first_force_closure(result.grasps, 10);
@@ -213,7 +217,7 @@ const std::vector<std::string>& table_csv_columns() {
   static const std::vector<std::string> columns = {
       "object", "planner", "status", "candidates", "force_closure", "fc_percent", "paper_candidates",
       "paper_fc_percent", "fc_per_cpu_second", "cpu_seconds", "wall_seconds", "distinct_force_closure",
-      "time_to_10_fc_s", "median_epsilon", "robust_top_fc", "robust_top_count", "views"};
+      "time_to_10_fc_s", "median_epsilon", "robust_top_fc", "robust_top_count", "views", "clear_fc_percent"};
   return columns;
 }
 
@@ -228,7 +232,7 @@ std::string table_csv(const std::vector<TableRow>& rows) {
         << or_dash(r.paper_fc_percent, 1) << ',' << fixed(r.fc_per_cpu_second, 2) << ','
         << fixed(r.cpu_seconds, 3) << ',' << fixed(r.wall_seconds, 3) << ',' << r.distinct_force_closure << ','
         << or_dash(r.time_to_10_fc_s, 4) << ',' << fixed(r.median_epsilon, 4) << ',' << or_dash(r.robust_top_fc, 3)
-        << ',' << r.robust_top_count << ',' << r.views << "\n";
+        << ',' << r.robust_top_count << ',' << r.views << ',' << fixed(r.clear_fc_percent, 2) << "\n";
   }
   return out.str();
 }
@@ -245,10 +249,11 @@ std::string table_markdown(const std::vector<TableRow>& rows, const std::string&
       << "counts every thread's CPU time of the whole plan; distinct FC merges hand poses closer than 1 cm\n"
       << "and 10 deg; t(10 FC) is single-core evaluation time, in candidate order, to the 10th FC grasp;\n"
       << "robust top FC is the mean robust FC rate of the best grasps by robust quality (their number in\n"
-      << "brackets; `-` when not asked for with --top).\n\n"
-      << "| object | planner | candidates | FC % | paper candidates | paper FC % | median eps | FC/CPU-s | distinct FC | "
+      << "brackets; `-` when not asked for with --top). FC clear % counts only the FC grasps with no hand\n"
+      << "link below the support plane (the evaluator, like the paper's, has no table and flags them).\n\n"
+      << "| object | planner | candidates | FC % | FC clear % | paper candidates | paper FC % | median eps | FC/CPU-s | distinct FC | "
          "t(10 FC) [s] | robust top FC | status |\n"
-      << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+      << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   auto robust = [](const TableRow& r) {
     return r.robust_top_fc < 0.0 ? std::string("-") : fixed(r.robust_top_fc, 2) + " (" + std::to_string(r.robust_top_count) + ")";
   };
@@ -259,7 +264,7 @@ std::string table_markdown(const std::vector<TableRow>& rows, const std::string&
     if (std::find(planners.begin(), planners.end(), r.planner) == planners.end()) planners.push_back(r.planner);
     if (r.views != 0) continue;
     out << "| " << r.object << " | " << r.planner << " | " << r.candidates << " | " << fixed(r.fc_percent, 1)
-        << " | " << or_dash(r.paper_candidates, 0) << " | " << or_dash(r.paper_fc_percent, 1) << " | "
+        << " | " << fixed(r.clear_fc_percent, 1) << " | " << or_dash(r.paper_candidates, 0) << " | " << or_dash(r.paper_fc_percent, 1) << " | "
         << fixed(r.median_epsilon, 3) << " | " << fixed(r.fc_per_cpu_second, 1) << " | " << r.distinct_force_closure
         << " | " << or_dash(r.time_to_10_fc_s, 3) << " | " << robust(r) << " | " << r.status << " |\n";
   }

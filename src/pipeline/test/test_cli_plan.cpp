@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -167,7 +169,7 @@ TEST_F(CliPlan, TableOnTwoObjects) {
   EXPECT_EQ(header,
             "object,planner,status,candidates,force_closure,fc_percent,paper_candidates,paper_fc_percent,"
             "fc_per_cpu_second,cpu_seconds,wall_seconds,distinct_force_closure,time_to_10_fc_s,median_epsilon,"
-            "robust_top_fc,robust_top_count,views");
+            "robust_top_fc,robust_top_count,views,clear_fc_percent");
   std::vector<std::string> lines;
   for (std::string line; std::getline(csv, line);) lines.push_back(line);
   ASSERT_EQ(lines.size(), 4u);
@@ -179,11 +181,17 @@ TEST_F(CliPlan, TableOnTwoObjects) {
   EXPECT_NE(lines[2].find(",1428,59.5,"), std::string::npos) << lines[2];
   EXPECT_EQ(lines[3].rfind("cup,surface-normal,", 0), 0u) << lines[3];
   for (const std::string& line : lines) {
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 16) << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 17) << line;
     EXPECT_TRUE(line.find(",ok,") != std::string::npos || line.find(",timeout,") != std::string::npos) << line;
+    // FC clear of the support (the last column) is part of FC (the sixth).
+    std::vector<std::string> fields;
+    std::stringstream split(line);
+    for (std::string f; std::getline(split, f, ',');) fields.push_back(f);
+    ASSERT_EQ(fields.size(), 18u) << line;
+    EXPECT_LE(std::stod(fields.back()), std::stod(fields[5])) << line;
   }
   const std::string md = test_support::read_text(out / "table.md");
-  EXPECT_NE(md.find("| object | planner | candidates | FC % | paper candidates | paper FC % |"), std::string::npos);
+  EXPECT_NE(md.find("| object | planner | candidates | FC % | FC clear % | paper candidates | paper FC % |"), std::string::npos);
   EXPECT_NE(md.find("| cup | medial |"), std::string::npos);
 }
 

@@ -57,6 +57,8 @@ TEST(Table, CsvAndMarkdownColumns) {
   row.candidates = 100;
   row.force_closure = 90;
   row.fc_percent = 90.0;
+  row.clear_force_closure = 45;
+  row.clear_fc_percent = 45.0;
   row.paper_candidates = 2144;
   row.paper_fc_percent = 96.9;
   row.time_to_10_fc_s = -1.0;
@@ -64,12 +66,13 @@ TEST(Table, CsvAndMarkdownColumns) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "object,planner,status,candidates,force_closure,fc_percent,paper_candidates,paper_fc_percent,"
             "fc_per_cpu_second,cpu_seconds,wall_seconds,distinct_force_closure,time_to_10_fc_s,median_epsilon,"
-            "robust_top_fc,robust_top_count,views");
+            "robust_top_fc,robust_top_count,views,clear_fc_percent");
   EXPECT_NE(csv.find("salt_can,medial,ok,100,90,90.00,2144,96.9,"), std::string::npos) << csv;
   EXPECT_EQ(csv.back(), '\n');
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), ','), 2 * 16);
+  EXPECT_NE(csv.find(",0,45.00\n"), std::string::npos) << csv;  // views 0, then the clear FC %
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), ','), 2 * 17);
   const std::string md = mg::table_markdown({row});
-  EXPECT_NE(md.find("| salt_can | medial | 100 | 90.0 | 2144 | 96.9 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| salt_can | medial | 100 | 90.0 | 45.0 | 2144 | 96.9 |"), std::string::npos) << md;
   EXPECT_EQ(md.find("Partial views"), std::string::npos) << md;
 }
 
