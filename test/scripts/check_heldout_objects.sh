@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
-# Usage: check_heldout_objects.sh SCRIPT CLI WORKDIR — runs scripts/heldout_objects into WORKDIR for
-# both sets and plans each object it writes with `medial_grasp plan` at 2 cm: every file must load without a
-# warning (the loader reports open, non-manifold or duplicated geometry) and plan with exit 0. The
-# script itself refuses to write a mesh that is open, inconsistently wound or inside out.
+# Usage: check_heldout_objects.sh SCRIPT CLI WORKDIR SET — runs scripts/heldout_objects --set SET
+# (1 or 2) into WORKDIR and plans each of the 8 objects it writes with `medial_grasp plan` at 2 cm:
+# every file must load without a warning (the loader reports open, non-manifold or duplicated
+# geometry) and plan with exit 0. The script itself refuses to write a mesh that is open,
+# inconsistently wound or inside out.
 set -euo pipefail
-script=$1 cli=$2 work=$3
+script=$1 cli=$2 work=$3 set=$4
 rm -rf "$work"
 mkdir -p "$work"
-"$script" "$work/objects"
-"$script" --set 2 "$work/objects"
+"$script" --set "$set" "$work/objects"
 count=0
-for obj in "$work"/objects/heldout_*.obj "$work"/objects/heldout2_*.obj; do
+for obj in "$work"/objects/*.obj; do
   name=$(basename "$obj" .obj)
   if ! "$cli" plan "$obj" --resolution 0.02 --jobs 1 --out "$work/$name.json" >"$work/$name.out" 2>"$work/$name.err"; then
     echo "$name: plan failed"; cat "$work/$name.err"; exit 1
@@ -20,8 +20,8 @@ for obj in "$work"/objects/heldout_*.obj "$work"/objects/heldout2_*.obj; do
   fi
   count=$((count + 1))
 done
-if ((count != 16)); then
-  echo "expected 16 held-out objects (two sets of 8), got $count"; exit 1
+if ((count != 8)); then
+  echo "expected 8 held-out objects in set $set, got $count"; exit 1
 fi
 echo "held-out objects: $count closed meshes that load and plan"
 rm -rf "$work"
