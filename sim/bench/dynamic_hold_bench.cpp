@@ -2,7 +2,8 @@
 // evaluate_dynamic_hold() with the documented defaults (1 s per gravity direction, six directions)
 // or with options given as key=value arguments, and prints one row per direction plus a summary.
 //   dynamic_hold_bench [key=value ...]
-// keys: object=cylinder|salt_can  grasp=power|open|pinch  duration settle accuracy max_step
+// keys: object=cylinder|salt_can  grasp=power|open|pinch  cylinder_radius (0.03 m)
+//       target_shift (of the power grasp's target along y, towards the fingertips) duration settle accuracy max_step
 //       margin mesh_margin ratio spacing radius density torque dirs (1..6) stiffness dissipation
 //       vt (Stribeck transition velocity) joint_damping limit_stiffness rebuild (fraction)
 //       integrator=rkm|cpodes stop=1|0 (end a direction once it fails)
@@ -62,8 +63,13 @@ int main(int argc, char** argv) {
   std::unique_ptr<GraspObject> object;
   Eigen::Vector3d target(0, 0, 0.075);
   if (object_name == "cylinder") {
-    object = std::make_unique<GraspObject>(test::cylinder_mesh(0.03, 0.15), Eigen::Vector3d(0, 0, 0.075), 0.0822,
-                                           "cylinder");
+    const double radius = num("cylinder_radius", 0.03);
+    if (!(radius > 0.0 && radius <= 0.1)) {
+      std::fprintf(stderr, "error: cylinder_radius must be in (0, 0.1] m\n");
+      return 2;
+    }
+    object = std::make_unique<GraspObject>(test::cylinder_mesh(radius, 0.15), Eigen::Vector3d(0, 0, 0.075),
+                                           radius == 0.03 ? 0.0822 : std::hypot(radius, 0.075), "cylinder");
   } else if (is_paper_object(object_name)) {
     const PaperObject paper = paper_object(object_name);
     SamplingOptions sampling;
@@ -80,7 +86,7 @@ int main(int argc, char** argv) {
   GraspCandidate c;
   c.id = 7;
   c.approach_O = Eigen::Vector3d(-1, 0, 0);
-  c.target_O = target;
+  c.target_O = target + num("target_shift", 0.0) * Eigen::Vector3d::UnitY();
   c.roll = M_PI / 2;
   c.preshape = "power";
   if (grasp_kind == "pinch") {

@@ -172,6 +172,12 @@ bool parse(const json& j, const std::string& folder, HandDescription* d, std::st
   if (j.contains("thumb_reach") && !read_positive(j, "thumb_reach", &d->thumb_reach, error)) {
     return false;
   }
+  if (j.contains("pinch_width") && !read_positive(j, "pinch_width", &d->pinch_width, error)) return false;
+  if (j.contains("pinch_shift") && !read_positive(j, "pinch_shift", &d->pinch_shift, error)) return false;
+  if (j.contains("pinch_width") != j.contains("pinch_shift")) {
+    *error = "fields 'pinch_width' and 'pinch_shift' must be given together";
+    return false;
+  }
   if (!read_positive(j, "aperture", &d->aperture, error) ||
       !read_string(j, "default_preshape", &d->default_preshape, error)) {
     return false;
@@ -296,6 +302,9 @@ HandSpec HandDescription::to_hand_spec(ApproachConvention convention) const {
   // approach: no room to rest objects against.
   spec.thumb_side_room = convention == ApproachConvention::kPalmNormal ? thumb_side_room : 0.0;
   spec.thumb_reach = convention == ApproachConvention::kPalmNormal ? thumb_reach : 0.0;
+  const bool pinch = convention == ApproachConvention::kPalmNormal && pinch_width > 0.0 && pinch_shift > 0.0;
+  spec.pinch_width = pinch ? pinch_width : 0.0;
+  spec.pinch_shift = pinch ? pinch_shift : 0.0;
   return spec;
 }
 

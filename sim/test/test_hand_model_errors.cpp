@@ -194,6 +194,14 @@ TEST_F(HandModelErrors, ThumbSideRoomMustBePositive) {
   EXPECT_NE(s.message().find("thumb_side_room"), std::string::npos) << s.message();
 }
 
+TEST_F(HandModelErrors, PinchWidthMustBePositive) {
+  expect_rejected(R"(, "pinch_width": 0, "pinch_shift": 0.03)", {"pinch_width", "positive finite"});
+}
+
+TEST_F(HandModelErrors, PinchFiguresComeTogether) {
+  expect_rejected(R"(, "pinch_width": 0.05)", {"pinch_width", "pinch_shift", "together"});
+}
+
 TEST_F(HandModelErrors, PreshapeOutsideLimits) {
   const Status s = load(base() + joint("j", "revolute", "palm", "finger"),
                         R"(, "preshapes": {"open": {"tool_frame": "palm", "joints": {"j": 2.0}}})");

@@ -672,6 +672,10 @@ void check_generator_options(const CandidateGeneratorOptions& o) {
         ", top_rolls " + std::to_string(o.top_rolls) + ", rim_azimuths " +
         std::to_string(o.rim_azimuths) + ")");
   }
+  if (!std::isfinite(o.pinch_max_tilt) || o.pinch_max_tilt < 0.0 || o.pinch_max_tilt > M_PI / 2) {
+    throw std::invalid_argument("CandidateGeneratorOptions::pinch_max_tilt must be in [0, pi/2], got " +
+                                std::to_string(o.pinch_max_tilt));
+  }
   if (!std::isfinite(o.thumb_clearance) || o.thumb_clearance < 0.0) {
     throw std::invalid_argument("CandidateGeneratorOptions::thumb_clearance must be finite and >= 0, got " +
                                 std::to_string(o.thumb_clearance));
@@ -779,6 +783,7 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
       out->filtered_by_size += d_back->size();
       continue;
     }
+    bool pinch = false;
     if (o.size_filter && mesh != nullptr) {
       const Eigen::Vector3d f = finger_direction(p.approach, p.roll);
       const bool rim = p.width == GraspWidth::kRimWall;
@@ -794,6 +799,10 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
         out->filtered_by_size += d_back->size();
         continue;
       }
+      pinch = o.pinch_thin_objects && hand.pinch_width > 0.0 && hand.pinch_shift > 0.0 && !rim &&
+              p.width != GraspWidth::kEndFace && width > 0.0 && width < hand.pinch_width &&
+              (p.width_slab.norm() < 1e-12 ||
+               std::abs(p.approach.normalized().dot(p.width_slab.normalized())) <= std::sin(o.pinch_max_tilt));
     }
     if (choose_side) {
       // The thumb lies on -finger (HandSpec::thumb_side_room); the twin's on +finger.
@@ -805,8 +814,10 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
         continue;
       }
     }
-    if (o.rest_against_thumb && hand.thumb_side_room > 0.0 && mesh != nullptr &&
-        p.width != GraspWidth::kRimWall) {
+    if (pinch) {
+      p.target -= hand.pinch_shift * finger_direction(p.approach, p.roll);
+    } else if (o.rest_against_thumb && hand.thumb_side_room > 0.0 && mesh != nullptr &&
+               p.width != GraspWidth::kRimWall) {
       const Eigen::Vector3d f = finger_direction(p.approach, p.roll);
       const double reach = thumb_side_extent(*mesh, box, p.target, p.approach, f, hand.largest_ball_diameter);
       const double shift = hand.thumb_side_room - o.thumb_clearance - reach;

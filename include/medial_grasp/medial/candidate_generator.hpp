@@ -19,6 +19,11 @@ namespace medial_grasp {
 /// (CandidateGeneratorOptions::thumb_clearance).
 constexpr double kThumbClearance = 0.01;
 
+/// Default largest tilt of an approach out of its slice plane for the thin-object placement
+/// [rad] (CandidateGeneratorOptions::pinch_max_tilt): 10 degrees, half the smallest tilt the
+/// tilted approaches of heuristics 1 and 2 take on the paper objects.
+constexpr double kPinchMaxTilt = 10.0 * 3.14159265358979323846 / 180.0;
+
 /// Parameters of the candidate heuristics of paper §II-D. The paper names few numbers; every
 /// unnamed one is a field here. Angles in radians, lengths in metres, "planes" count slicing planes.
 /// Frame convention of every candidate: see grasp_frame.hpp (roll 0 = fingers along object +z
@@ -67,6 +72,23 @@ struct CandidateGeneratorOptions {
   /// thumb_side_room - thumb_clearance - reach when that is positive; wider objects and rim grasps
   /// (local wall widths) stay. Needs a mesh, as size_filter does.
   bool rest_against_thumb = true;
+  /// Heuristic 7, placement of thin objects (issue 10; our extension): with a hand that publishes
+  /// HandSpec::pinch_width and pinch_shift (the ARMAR-III hand with the palm normal), a candidate
+  /// whose width along the finger direction (the size filter's) is below pinch_width is placed
+  /// pinch_shift towards the fingertips from the palm centre's line (Pt moves by -pinch_shift
+  /// along the finger direction) instead of being rested against the thumb: the thumb's joint sits
+  /// 4 cm in front of the palm, so on a section thinner than about 5 cm the curled fingertips meet
+  /// the thumb in front of it, while further out the thumb presses it against the finger pads.
+  /// Only approaches within pinch_max_tilt of the slice plane are placed so: the thumb presses
+  /// along the approach, and on a tilted one (heuristics 1 and 2, towards the branching vertices
+  /// of adjacent planes) that push leaves the side faces' friction cones (the prismatic box's
+  /// tilted star grasps, 20-50 degrees: 29 % force closure placed so, 53 % rested against the
+  /// thumb; its horizontal ones 89 % against 42 %). Rim and end-face grasps stay. Needs a mesh and
+  /// size_filter, as rest_against_thumb does.
+  bool pinch_thin_objects = true;
+  /// Largest angle between the approach and the slice plane for the thin-object placement [rad]
+  /// (in [0, pi/2], finite).
+  double pinch_max_tilt = kPinchMaxTilt;
   /// Gap left between the thumb's pad and the object it rests against [m] (>= 0, finite). 1 cm:
   /// the middle of the plateau measured on the prismatic box (49.7-51.7 % force closure from 0.5
   /// to 1.5 cm, 24.5 % at 0.25 cm, where the pad grazes the object on the approach).

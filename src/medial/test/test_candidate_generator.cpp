@@ -196,6 +196,97 @@ TEST(CandidateGenerator, HandWithoutThumbRoomKeepsTargets) {
   for (double shift : shifts) EXPECT_EQ(shift, 0.0);
 }
 
+/// A hand that pinches sections thinner than `width` 3 cm towards the fingertips.
+HandSpec hand_that_pinches(double width) {
+  HandSpec h = hand_with_thumb_room();
+  h.pinch_width = width;
+  h.pinch_shift = 0.03;
+  return h;
+}
+
+/// Target shifts of the long box's candidates with the thin-object placement against the same
+/// candidates without it, neither rested against the thumb.
+std::vector<double> long_box_pinch_shifts(const HandSpec& h, CandidateGeneratorOptions o,
+                                          std::vector<GraspCandidate>* kept_out = nullptr) {
+  const LongBox box;
+  o.rest_against_thumb = false;
+  o.pinch_thin_objects = true;
+  const CandidateSet pinched = box.candidates(h, o);
+  o.pinch_thin_objects = false;
+  const CandidateSet kept = box.candidates(h, o);
+  EXPECT_FALSE(kept.candidates.empty());
+  if (kept_out != nullptr) *kept_out = kept.candidates;
+  return target_shifts(pinched, kept);
+}
+
+TEST(CandidateGenerator, ThinSectionIsPlacedTowardsTheFingertips) {
+  // The 6 cm width the kept rolls wrap is below a 7 cm pinch width: an approach in the slice plane
+  // moves its target 3 cm against the finger direction (the object 3 cm towards the fingertips).
+  std::vector<GraspCandidate> kept;
+  const std::vector<double> shifts = long_box_pinch_shifts(hand_that_pinches(0.07), one_roll(), &kept);
+  ASSERT_EQ(shifts.size(), kept.size());
+  std::size_t in_plane = 0;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    if (std::abs(kept[i].approach_O.z()) > 1e-9) continue;
+    ++in_plane;
+    EXPECT_NEAR(shifts[i], -0.03, 1e-9) << "candidate " << i;
+  }
+  EXPECT_GT(in_plane, 0u);
+}
+
+TEST(CandidateGenerator, TiltedApproachesAreNotPinched) {
+  // The tilted approaches towards the neighbour planes' branching vertices stay where they are
+  // when their tilt out of the slice plane exceeds pinch_max_tilt, and are placed when it does not.
+  std::vector<GraspCandidate> kept;
+  CandidateGeneratorOptions o = one_roll();
+  std::size_t steep = 0, shallow = 0;
+  for (double max_tilt : {0.0, M_PI / 2}) {
+    o.pinch_max_tilt = max_tilt;
+    const std::vector<double> shifts = long_box_pinch_shifts(hand_that_pinches(0.07), o, &kept);
+    ASSERT_EQ(shifts.size(), kept.size());
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      const double tilt = std::asin(std::min(1.0, std::abs(kept[i].approach_O.z())));
+      if (tilt < 1e-6) continue;
+      (max_tilt == 0.0 ? steep : shallow) += 1;
+      EXPECT_NEAR(shifts[i], max_tilt == 0.0 ? 0.0 : -0.03, 1e-9) << "candidate " << i << ", tilt " << tilt;
+    }
+  }
+  EXPECT_GT(steep, 0u);
+  EXPECT_EQ(steep, shallow);
+}
+
+TEST(CandidateGenerator, SectionWiderThanThePinchWidthIsNotPinched) {
+  // The 6 cm box against a 5.5 cm pinch width (the ARMAR-III figure is 5 cm).
+  const std::vector<double> shifts = long_box_pinch_shifts(hand_that_pinches(0.055), one_roll());
+  ASSERT_FALSE(shifts.empty());
+  for (double shift : shifts) EXPECT_EQ(shift, 0.0);
+}
+
+TEST(CandidateGenerator, PinchedSectionIsNotAlsoRestedAgainstTheThumb) {
+  // With the thumb rest on as well the placement is the pinch's alone: -0.03, not -0.03 + 0.0107.
+  CandidateGeneratorOptions o = one_roll();
+  const LongBox box;
+  const CandidateSet pinched = box.candidates(hand_that_pinches(0.07), o);
+  o.rest_against_thumb = false;
+  o.pinch_thin_objects = false;
+  const CandidateSet kept = box.candidates(hand_that_pinches(0.07), o);
+  const std::vector<double> shifts = target_shifts(pinched, kept);
+  ASSERT_EQ(shifts.size(), kept.candidates.size());
+  for (std::size_t i = 0; i < shifts.size(); ++i) {
+    if (std::abs(kept.candidates[i].approach_O.z()) > 1e-9) continue;
+    EXPECT_NEAR(shifts[i], -0.03, 1e-9) << "candidate " << i;
+  }
+}
+
+TEST(CandidateGenerator, BadPinchTiltThrows) {
+  const LongBox box;
+  CandidateGeneratorOptions o = one_roll();
+  for (double bad : {-0.1, 2.0, std::nan("")}) {
+    o.pinch_max_tilt = bad;
+    EXPECT_THROW(box.candidates(hand_that_pinches(0.07), o), std::invalid_argument) << bad;
+  }
+}
+
 TEST(CandidateGenerator, BentChainIsApproachedAlongItsPrincipalAxis) {
   // An H whose two upper spikes are gone (the object-angle floor removed the sheets of obtuse
   // corners): the central sheet from x = -0.04 to 0.04 at y = 0.01 and two spikes down to

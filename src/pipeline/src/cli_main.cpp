@@ -77,6 +77,7 @@ struct PlanCli {
   bool star_symmetry_per_plane = false;
   bool no_end_face_limit = false;
   bool no_long_axis = false;
+  bool no_pinch = false;
   double resolution = 0.0, d_thresh = 0.0, d_cut = 0.0, slice_spacing = 0.0, baseline_spacing = 0.0;
   double min_object_angle_deg = medial_grasp::kSlicePlannerMinObjectAngle * 180.0 / M_PI;
   std::string approach_axis = "palm_normal";
@@ -126,6 +127,9 @@ void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
   app->add_flag("--no-thumb-rest", c->no_thumb_rest,
                 "Medial planner: keep every target on its structure (the palm centre's line through it), "
                 "however narrow the object");
+  app->add_flag("--no-pinch", c->no_pinch,
+                "Medial planner, palm normal: rest sections thinner than the hand's pinch_width against the thumb "
+                "as wider ones, instead of placing them towards the fingertips");
   app->add_flag("--both-thumb-sides", c->both_thumb_sides,
                 "Medial planner, palm normal: keep both rolls of each approach even where one puts the "
                 "straight thumb onto the object and its flip does not");
@@ -184,6 +188,7 @@ std::string finish_plan_cli(PlanCli* c) {
   o.star_symmetry_over_adjacent_planes = !c->star_symmetry_per_plane;
   o.end_face_limit = !c->no_end_face_limit;
   o.long_axis_slicing = !c->no_long_axis;
+  o.pinch_thin_objects = !c->no_pinch;
   // Zero means "default" above; negative values are passed on so that validation names them.
   if (c->resolution < 0.0) o.resolution = c->resolution;
   if (c->d_thresh < 0.0) o.d_thresh = c->d_thresh;

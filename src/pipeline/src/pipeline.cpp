@@ -247,6 +247,7 @@ void record_params(const PlanOptions& o, double rho, double baseline_spacing, co
     r->params["star_symmetry_over_adjacent_planes"] = o.star_symmetry_over_adjacent_planes ? 1.0 : 0.0;
     r->params["end_face_limit"] = o.end_face_limit ? 1.0 : 0.0;
     r->params["long_axis_slicing"] = o.long_axis_slicing ? 1.0 : 0.0;
+    r->params["pinch_thin_objects"] = o.pinch_thin_objects ? 1.0 : 0.0;
   }
   r->param_lists = {{"d_back", d_back}};
   if (!handle_d_back.empty()) r->param_lists["handle_d_back"] = handle_d_back;
@@ -481,6 +482,7 @@ Status candidate_stage(const PlanOptions& options, const LoadedPlan& loaded, con
     CandidateGeneratorOptions go;
     go.d_back = d_back;
     go.rest_against_thumb = options.rest_against_thumb;
+    go.pinch_thin_objects = options.pinch_thin_objects;
     go.thumb_clearance = options.thumb_clearance;
     go.choose_thumb_side = options.choose_thumb_side;
     go.star_symmetry_over_adjacent_planes = options.star_symmetry_over_adjacent_planes;

@@ -253,6 +253,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   r.options.star_symmetry_over_adjacent_planes = false;
   r.options.end_face_limit = false;
   r.options.long_axis_slicing = false;
+  r.options.pinch_thin_objects = false;
   msg::ObjectRequest m;
   ASSERT_TRUE(mg::request_to_message(r, &m).ok());
   EXPECT_EQ(m.source_kind(), msg::ObjectRequest_Constants::SOURCE_BUILTIN);
@@ -276,6 +277,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   EXPECT_FALSE(back.options.star_symmetry_over_adjacent_planes);
   EXPECT_FALSE(back.options.end_face_limit);
   EXPECT_FALSE(back.options.long_axis_slicing);
+  EXPECT_FALSE(back.options.pinch_thin_objects);
   EXPECT_FALSE(back.options.d_thresh.has_value());
 }
 

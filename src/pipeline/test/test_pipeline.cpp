@@ -14,6 +14,7 @@
 
 #include "../src/voxel_mesh.hpp"
 #include "medial_grasp/interfaces/sanitizer_build.hpp"
+#include "medial_grasp/medial/candidate_generator.hpp"
 #include "medial_grasp/perception/object_loader.hpp"
 #include "medial_grasp/perception/occupancy_map.hpp"
 #include "medial_grasp/perception/paper_objects.hpp"
@@ -96,8 +97,9 @@ std::pair<mg::PlanResult, mg::PlanResult> plan_with_and_without(const std::strin
 
 TEST(Pipeline, NarrowObjectsRestAgainstTheThumbByDefaultAndItIsRecorded) {
   EXPECT_DOUBLE_EQ(mg::PlanOptions().thumb_clearance, 0.01);
-  const auto [rested, kept] = plan_with_and_without("prismatic_box", 0.02, &mg::PlanOptions::rest_against_thumb);
-  // The 4.9 cm prism is narrower than the ARMAR-III thumb-side room: its targets move.
+  const auto [rested, kept] = plan_with_and_without("salt_can", 0.02, &mg::PlanOptions::rest_against_thumb);
+  // The 6.6 cm can reaches 3.3 cm towards the thumb, less than the ARMAR-III thumb-side room less
+  // the clearance (4.07 cm), and is wider than the 5 cm pinch width: its side targets move.
   ASSERT_EQ(rested.grasps.size(), kept.grasps.size());
   ASSERT_FALSE(kept.grasps.empty());
   std::size_t moved = 0;
@@ -108,6 +110,24 @@ TEST(Pipeline, NarrowObjectsRestAgainstTheThumbByDefaultAndItIsRecorded) {
   EXPECT_DOUBLE_EQ(rested.params.at("rest_against_thumb"), 1.0);
   EXPECT_DOUBLE_EQ(kept.params.at("rest_against_thumb"), 0.0);
   EXPECT_DOUBLE_EQ(rested.params.at("thumb_clearance"), 0.01);
+}
+
+TEST(Pipeline, ThinSectionsArePinchedByDefaultAndItIsRecorded) {
+  const auto [pinched, rested] = plan_with_and_without("prismatic_box", 0.02, &mg::PlanOptions::pinch_thin_objects);
+  // The prism's horizontal star approaches meet sections under the ARMAR-III hand's 5 cm pinch
+  // width; its tilted ones stay rested against the thumb.
+  ASSERT_EQ(pinched.grasps.size(), rested.grasps.size());
+  ASSERT_FALSE(rested.grasps.empty());
+  std::size_t moved = 0, tilted_moved = 0;
+  for (std::size_t i = 0; i < rested.grasps.size(); ++i) {
+    const bool m = (pinched.grasps[i].target - rested.grasps[i].target).norm() > 1e-3;
+    moved += m;
+    tilted_moved += m && std::abs(rested.grasps[i].approach.z()) > std::sin(mg::kPinchMaxTilt);
+  }
+  EXPECT_GT(moved, 0u);
+  EXPECT_EQ(tilted_moved, 0u);
+  EXPECT_DOUBLE_EQ(pinched.params.at("pinch_thin_objects"), 1.0);
+  EXPECT_DOUBLE_EQ(rested.params.at("pinch_thin_objects"), 0.0);
 }
 
 TEST(Pipeline, ThumbSideIsChosenByDefaultAndItIsRecorded) {
