@@ -9,16 +9,18 @@
 // - pinched: the palm centre's line moved pinch_shift towards the wrist, so that the object lies
 //   that far towards the fingertips from it.
 // pinch_width is the smallest diameter from which all four rested grasps close, on every diameter
-// up to 0.070 m; below it the pinched ones must close.
+// up to 0.070 m; below it the pinched ones must close. A cylinder's diameter is its depth along
+// the approach, the figure heuristic 7 compares.
 //
 // Measured 2026-12-25 (the table is printed): rested, all four close from 0.050 m (0.045 m: 2 of
 // 4; 0.020-0.040 m: none): the thumb's joint sits 4 cm in front of the palm, and on a thinner
 // section the curled index and middle fingertips meet the thumb in front of the object. Pinched
 // 0.03 m along the fingers, all four close from 0.025 m (0.020 m: 2 of 4): the object lies on the straight distal
 // links and the thumb presses it against them. Kinematic force closure only: the dynamic hold
-// test (`dynamic_hold_bench cylinder_radius=0.02 target_shift=-0.03`) turns such a pinch on a
-// 0.04 m cylinder 10-37 degrees in the hand, in every gravity direction and also with three times
-// the actuator torque, since the planar thumb pushes the object along the finger pads.
+// test (`dynamic_hold_bench cylinder_radius=0.02 target_shift=-0.03 duration=0.3 stop=0`) turns
+// such a pinch on a 0.04 m cylinder 10-37 degrees in the hand and it slips in 5 of the 6 gravity
+// directions; with three times the actuator torque (`torque=3`) it still turns 10-14 degrees, in
+// all six: the planar thumb pushes the object along the finger pads.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -800,9 +800,16 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
         continue;
       }
       pinch = o.pinch_thin_objects && hand.pinch_width > 0.0 && hand.pinch_shift > 0.0 && !rim &&
-              p.width != GraspWidth::kEndFace && width > 0.0 && width < hand.pinch_width &&
+              p.width != GraspWidth::kEndFace &&
               (p.width_slab.norm() < 1e-12 ||
                std::abs(p.approach.normalized().dot(p.width_slab.normalized())) <= std::sin(o.pinch_max_tilt));
+      if (pinch) {
+        // The section's depth along the approach: what lies between the palm and the thumb.
+        const double depth = std::max({object_width(*mesh, p.target, p.approach),
+                                       object_width(*mesh, p.target + p.width_slab, p.approach),
+                                       object_width(*mesh, p.target - p.width_slab, p.approach)});
+        pinch = depth > 0.0 && depth < hand.pinch_width;
+      }
     }
     if (choose_side) {
       // The thumb lies on -finger (HandSpec::thumb_side_room); the twin's on +finger.

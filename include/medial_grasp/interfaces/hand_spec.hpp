@@ -38,8 +38,8 @@ struct HandSpec {
   /// its tip [m]: the stretch of its line heuristic 7's thumb-side choice tests
   /// (CandidateGeneratorOptions::choose_thumb_side). 0 when thumb_side_room is 0.
   double thumb_reach = 0.0;
-  /// Width below which an object grasped from the side with the palm normal along the approach is
-  /// not held in the palm [m] (heuristic 7's pinch placement,
+  /// Depth along the approach below which a section grasped from the side with the palm normal
+  /// along the approach is not held in the palm [m] (heuristic 7's pinch placement,
   /// CandidateGeneratorOptions::pinch_thin_objects). 0: the hand publishes none.
   double pinch_width = 0.0;
   /// How far towards the fingertips (finger_direction_H) from the palm centre's line such an object

@@ -74,11 +74,14 @@ struct CandidateGeneratorOptions {
   bool rest_against_thumb = true;
   /// Heuristic 7, placement of thin objects (issue 10; our extension): with a hand that publishes
   /// HandSpec::pinch_width and pinch_shift (the ARMAR-III hand with the palm normal), a candidate
-  /// whose width along the finger direction (the size filter's) is below pinch_width is placed
+  /// whose section is shallower than pinch_width along the approach (the object's extent on the
+  /// approach line through Pt and on the lines the size filter's slab offsets give) is placed
   /// pinch_shift towards the fingertips from the palm centre's line (Pt moves by -pinch_shift
   /// along the finger direction) instead of being rested against the thumb: the thumb's joint sits
-  /// 4 cm in front of the palm, so on a section thinner than about 5 cm the curled fingertips meet
-  /// the thumb in front of it, while further out the thumb presses it against the finger pads.
+  /// 4 cm in front of the palm, so a section shallower than about 5 cm lies behind it and the
+  /// curled fingertips meet the thumb in front of the object, while further out the thumb presses
+  /// it against the finger pads. The depth, not the width across the approach: a hand meeting a
+  /// box's corner has a thin width across the approach line there, and the box behind it.
   /// Only approaches within pinch_max_tilt of the slice plane are placed so: the thumb presses
   /// along the approach, and on a tilted one (heuristics 1 and 2, towards the branching vertices
   /// of adjacent planes) that push leaves the side faces' friction cones (the prismatic box's

@@ -91,15 +91,16 @@ struct HandDescription {
   /// of the palm centre; 0 (absent) when the hand has no such thumb. Published as
   /// HandSpec::thumb_reach under ApproachConvention::kPalmNormal only.
   double thumb_reach = 0.0;
-  /// Optional field `pinch_width` [m]: with the palm normal along the approach, the width below
-  /// which an object grasped from the side, rested against the thumb (thumb_side_room), is not
-  /// held: the thumb's joint sits in front of the palm, and on a thinner object the curled
-  /// fingertips meet the thumb in front of it (sim/test/test_pinch_placement.cpp). 0 (absent):
+  /// Optional field `pinch_width` [m]: with the palm normal along the approach, the depth along
+  /// the approach (a cylinder's diameter) below which a section grasped from the side, rested
+  /// against the thumb (thumb_side_room), is not held: the thumb's joint sits in front of the
+  /// palm, and on a shallower section the curled fingertips meet the thumb in front of it
+  /// (sim/test/test_pinch_placement.cpp). 0 (absent):
   /// no such width. Published as HandSpec::pinch_width under ApproachConvention::kPalmNormal only,
   /// and only together with pinch_shift.
   double pinch_width = 0.0;
   /// Optional field `pinch_shift` [m]: how far towards the fingertips (finger_direction_H) from
-  /// the palm centre such a thin object is placed instead, so that the thumb presses it against
+  /// the palm centre such a section is placed instead, so that the thumb presses it against
   /// the finger pads. 0 (absent): none.
   double pinch_shift = 0.0;
   /// Optional field `largest_end_face_diameter` (an object of preshape name to metres, each >= 0

@@ -196,7 +196,8 @@ TEST(CandidateGenerator, HandWithoutThumbRoomKeepsTargets) {
   for (double shift : shifts) EXPECT_EQ(shift, 0.0);
 }
 
-/// A hand that pinches sections thinner than `width` 3 cm towards the fingertips.
+/// A hand that pinches sections shallower than `width` along the approach 3 cm towards the
+/// fingertips.
 HandSpec hand_that_pinches(double width) {
   HandSpec h = hand_with_thumb_room();
   h.pinch_width = width;
@@ -220,10 +221,11 @@ std::vector<double> long_box_pinch_shifts(const HandSpec& h, CandidateGeneratorO
 }
 
 TEST(CandidateGenerator, ThinSectionIsPlacedTowardsTheFingertips) {
-  // The 6 cm width the kept rolls wrap is below a 7 cm pinch width: an approach in the slice plane
-  // moves its target 3 cm against the finger direction (the object 3 cm towards the fingertips).
+  // The box is 16 cm deep along the approaches in its slice planes, less than a 17 cm pinch width:
+  // they move their target 3 cm against the finger direction (the object 3 cm towards the
+  // fingertips).
   std::vector<GraspCandidate> kept;
-  const std::vector<double> shifts = long_box_pinch_shifts(hand_that_pinches(0.07), one_roll(), &kept);
+  const std::vector<double> shifts = long_box_pinch_shifts(hand_that_pinches(0.17), one_roll(), &kept);
   ASSERT_EQ(shifts.size(), kept.size());
   std::size_t in_plane = 0;
   for (std::size_t i = 0; i < kept.size(); ++i) {
@@ -236,13 +238,14 @@ TEST(CandidateGenerator, ThinSectionIsPlacedTowardsTheFingertips) {
 
 TEST(CandidateGenerator, TiltedApproachesAreNotPinched) {
   // The tilted approaches towards the neighbour planes' branching vertices stay where they are
-  // when their tilt out of the slice plane exceeds pinch_max_tilt, and are placed when it does not.
+  // when their tilt out of the slice plane exceeds pinch_max_tilt, and are placed when it does not
+  // (a 25 cm pinch width: deeper than any chord of the 16 x 6 x 12 cm box).
   std::vector<GraspCandidate> kept;
   CandidateGeneratorOptions o = one_roll();
   std::size_t steep = 0, shallow = 0;
   for (double max_tilt : {0.0, M_PI / 2}) {
     o.pinch_max_tilt = max_tilt;
-    const std::vector<double> shifts = long_box_pinch_shifts(hand_that_pinches(0.07), o, &kept);
+    const std::vector<double> shifts = long_box_pinch_shifts(hand_that_pinches(0.25), o, &kept);
     ASSERT_EQ(shifts.size(), kept.size());
     for (std::size_t i = 0; i < kept.size(); ++i) {
       const double tilt = std::asin(std::min(1.0, std::abs(kept[i].approach_O.z())));
@@ -255,9 +258,10 @@ TEST(CandidateGenerator, TiltedApproachesAreNotPinched) {
   EXPECT_EQ(steep, shallow);
 }
 
-TEST(CandidateGenerator, SectionWiderThanThePinchWidthIsNotPinched) {
-  // The 6 cm box against a 5.5 cm pinch width (the ARMAR-III figure is 5 cm).
-  const std::vector<double> shifts = long_box_pinch_shifts(hand_that_pinches(0.055), one_roll());
+TEST(CandidateGenerator, SectionDeeperThanThePinchWidthIsNotPinched) {
+  // The box's 16 cm along the approach against a 15 cm pinch width, although it is 6 cm across the
+  // approach (the ARMAR-III figure is 5 cm).
+  const std::vector<double> shifts = long_box_pinch_shifts(hand_that_pinches(0.15), one_roll());
   ASSERT_FALSE(shifts.empty());
   for (double shift : shifts) EXPECT_EQ(shift, 0.0);
 }
@@ -266,10 +270,10 @@ TEST(CandidateGenerator, PinchedSectionIsNotAlsoRestedAgainstTheThumb) {
   // With the thumb rest on as well the placement is the pinch's alone: -0.03, not -0.03 + 0.0107.
   CandidateGeneratorOptions o = one_roll();
   const LongBox box;
-  const CandidateSet pinched = box.candidates(hand_that_pinches(0.07), o);
+  const CandidateSet pinched = box.candidates(hand_that_pinches(0.17), o);
   o.rest_against_thumb = false;
   o.pinch_thin_objects = false;
-  const CandidateSet kept = box.candidates(hand_that_pinches(0.07), o);
+  const CandidateSet kept = box.candidates(hand_that_pinches(0.17), o);
   const std::vector<double> shifts = target_shifts(pinched, kept);
   ASSERT_EQ(shifts.size(), kept.candidates.size());
   for (std::size_t i = 0; i < shifts.size(); ++i) {
@@ -283,7 +287,7 @@ TEST(CandidateGenerator, BadPinchTiltThrows) {
   CandidateGeneratorOptions o = one_roll();
   for (double bad : {-0.1, 2.0, std::nan("")}) {
     o.pinch_max_tilt = bad;
-    EXPECT_THROW(box.candidates(hand_that_pinches(0.07), o), std::invalid_argument) << bad;
+    EXPECT_THROW(box.candidates(hand_that_pinches(0.17), o), std::invalid_argument) << bad;
   }
 }
 
