@@ -37,11 +37,7 @@ constexpr double kLength = 0.20;
 constexpr double kThumbClearance = 0.01;
 
 /// Diameters swept [m]: 0.020 to 0.160 in 5 mm steps.
-std::vector<double> diameters() {
-  std::vector<double> d;
-  for (int mm = 20; mm <= 160; mm += 5) d.push_back(1e-3 * mm);
-  return d;
-}
+std::vector<double> diameters() { return test::diameter_sweep(20, 160, 5); }
 
 /// Number of the 16 top grasps (8 rolls, 2 d_back) onto a cylinder of `diameter` that are force
 /// closure, with the hand in `preshape` moved by `convention`; `rest` moves the target as

@@ -44,11 +44,7 @@ constexpr double kThumbClearance = 0.01;
 constexpr double kWidest = 0.070;
 
 /// Diameters swept [m]: 0.020 to kWidest in 5 mm steps.
-std::vector<double> diameters() {
-  std::vector<double> d;
-  for (int mm = 20; mm <= 70; mm += 5) d.push_back(1e-3 * mm);
-  return d;
-}
+std::vector<double> diameters() { return test::diameter_sweep(20, 70, 5); }
 
 enum class Placement { kRested, kPinched };
 

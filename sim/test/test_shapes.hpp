@@ -3,12 +3,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "medial_grasp/perception/triangle_mesh.hpp"
 
 namespace medial_grasp::test {
+
+/// Diameters [m] from `from_mm` to `to_mm` millimetres in `step_mm` steps, for the hand-figure
+/// sweeps (largest end face, pinch width).
+inline std::vector<double> diameter_sweep(int from_mm, int to_mm, int step_mm) {
+  std::vector<double> d;
+  for (int mm = from_mm; mm <= to_mm; mm += step_mm) d.push_back(1e-3 * mm);
+  return d;
+}
 
 /// Cylinder of radius r and height h about the z axis, bottom at z = z0, with `segments` sides.
 inline TriangleMesh cylinder_mesh(double r, double h, double z0 = 0.0, int segments = 64) {
