@@ -178,6 +178,16 @@ bool parse(const json& j, const std::string& folder, HandDescription* d, std::st
     *error = "fields 'pinch_width' and 'pinch_shift' must be given together";
     return false;
   }
+  if (j.contains("gcp_pinch_width") && !read_positive(j, "gcp_pinch_width", &d->gcp_pinch_width, error)) {
+    return false;
+  }
+  if (j.contains("gcp_pinch_shift") && !read_positive(j, "gcp_pinch_shift", &d->gcp_pinch_shift, error)) {
+    return false;
+  }
+  if (j.contains("gcp_pinch_width") != j.contains("gcp_pinch_shift")) {
+    *error = "fields 'gcp_pinch_width' and 'gcp_pinch_shift' must be given together";
+    return false;
+  }
   if (!read_positive(j, "aperture", &d->aperture, error) ||
       !read_string(j, "default_preshape", &d->default_preshape, error)) {
     return false;
@@ -302,9 +312,9 @@ HandSpec HandDescription::to_hand_spec(ApproachConvention convention) const {
   // approach: no room to rest objects against.
   spec.thumb_side_room = convention == ApproachConvention::kPalmNormal ? thumb_side_room : 0.0;
   spec.thumb_reach = convention == ApproachConvention::kPalmNormal ? thumb_reach : 0.0;
-  const bool pinch = convention == ApproachConvention::kPalmNormal && pinch_width > 0.0 && pinch_shift > 0.0;
-  spec.pinch_width = pinch ? pinch_width : 0.0;
-  spec.pinch_shift = pinch ? pinch_shift : 0.0;
+  const bool gcp = convention == ApproachConvention::kGraspCenterPoint;
+  spec.pinch_width = gcp ? gcp_pinch_width : pinch_width;
+  spec.pinch_shift = gcp ? gcp_pinch_shift : pinch_shift;
   return spec;
 }
 

@@ -202,6 +202,10 @@ TEST_F(HandModelErrors, PinchFiguresComeTogether) {
   expect_rejected(R"(, "pinch_width": 0.05)", {"pinch_width", "pinch_shift", "together"});
 }
 
+TEST_F(HandModelErrors, GcpPinchFiguresComeTogether) {
+  expect_rejected(R"(, "gcp_pinch_shift": 0.05)", {"gcp_pinch_width", "gcp_pinch_shift", "together"});
+}
+
 TEST_F(HandModelErrors, PreshapeOutsideLimits) {
   const Status s = load(base() + joint("j", "revolute", "palm", "finger"),
                         R"(, "preshapes": {"open": {"tool_frame": "palm", "joints": {"j": 2.0}}})");

@@ -38,12 +38,15 @@ struct HandSpec {
   /// its tip [m]: the stretch of its line heuristic 7's thumb-side choice tests
   /// (CandidateGeneratorOptions::choose_thumb_side). 0 when thumb_side_room is 0.
   double thumb_reach = 0.0;
-  /// Depth along the approach below which a section grasped from the side with the palm normal
-  /// along the approach is not held in the palm [m] (heuristic 7's pinch placement,
-  /// CandidateGeneratorOptions::pinch_thin_objects). 0: the hand publishes none.
+  /// Depth along the approach below which a section grasped from the side is not held where the
+  /// approach convention puts it [m] (heuristic 7's pinch placement,
+  /// CandidateGeneratorOptions::pinch_thin_objects): with the palm normal, rested against the
+  /// thumb; with the grasp centre point frame, the gcp on the structure. 0: the hand publishes none
+  /// for this convention.
   double pinch_width = 0.0;
-  /// How far towards the fingertips (finger_direction_H) from the palm centre's line such an object
-  /// is placed instead [m], so that the thumb presses it against the finger pads. 0 with pinch_width.
+  /// How far across the approach towards the fingertips (finger_direction_H projected onto the
+  /// plane normal to the approach) from the line the hand's point travels on such an object is
+  /// placed instead [m], so that the thumb presses it against the finger pads. 0 with pinch_width.
   double pinch_shift = 0.0;
   /// Largest end face [m], per preshape name, that the hand closes on in force closure when it
   /// approaches along the axis of an object longer than the hand (heuristic 7's limit for the top

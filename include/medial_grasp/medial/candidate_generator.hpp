@@ -73,15 +73,19 @@ struct CandidateGeneratorOptions {
   /// (local wall widths) stay. Needs a mesh, as size_filter does.
   bool rest_against_thumb = true;
   /// Heuristic 7, placement of thin objects (issue 10; our extension): with a hand that publishes
-  /// HandSpec::pinch_width and pinch_shift (the ARMAR-III hand with the palm normal), a candidate
-  /// whose section is shallower than pinch_width along the approach (the object's extent on the
-  /// approach line through Pt and on the lines the size filter's slab offsets give) is placed
-  /// pinch_shift towards the fingertips from the palm centre's line (Pt moves by -pinch_shift
-  /// along the finger direction) instead of being rested against the thumb: the thumb's joint sits
-  /// 4 cm in front of the palm, so a section shallower than about 5 cm lies behind it and the
-  /// curled fingertips meet the thumb in front of the object, while further out the thumb presses
-  /// it against the finger pads. The depth, not the width across the approach: a hand meeting a
-  /// box's corner has a thin width across the approach line there, and the box behind it.
+  /// HandSpec::pinch_width and pinch_shift (the ARMAR-III hand, with figures of its own for each
+  /// approach convention), a candidate whose section is shallower than pinch_width along the
+  /// approach (the object's extent on the approach line through Pt and on the lines the size
+  /// filter's slab offsets give) is placed pinch_shift towards the fingertips from the line the
+  /// hand's point travels on (Pt moves by -pinch_shift finger_direction(Pd, Pr), across the
+  /// approach) instead of being rested against the thumb (palm normal) or left on its structure
+  /// (gcp frame). With the palm normal the thumb's joint sits 4 cm in front of the palm, so a
+  /// section shallower than about 5 cm lies behind it and the curled fingertips meet the thumb in
+  /// front of the object, while further out the thumb presses it against the finger pads; with the
+  /// gcp frame on a section under 5.5 cm, mostly only the d_back = 0 grasps close (held-out
+  /// candle, 0.05 m: 805 of 832 side grasps, 83 of 832 with 0.025 m; placed so, 800 and 800). The depth, not the
+  /// width across the approach: a hand meeting a box's corner has a thin width across the approach
+  /// line there, and the box behind it.
   /// Only approaches within pinch_max_tilt of the slice plane are placed so: the thumb presses
   /// along the approach, and on a tilted one (heuristics 1 and 2, towards the branching vertices
   /// of adjacent planes) that push leaves the side faces' friction cones (the prismatic box's

@@ -77,9 +77,9 @@ struct PlanOptions {
   /// against the thumb (palm normal approach only; CandidateGeneratorOptions::rest_against_thumb).
   /// False keeps every target on its structure.
   bool rest_against_thumb = true;
-  /// Medial planner, heuristic 7's placement: place sections thinner than the hand's pinch_width
-  /// towards the fingertips, where the thumb presses them against the finger pads (palm normal
-  /// approach only; CandidateGeneratorOptions::pinch_thin_objects; our extension, issue 10).
+  /// Medial planner, heuristic 7's placement: place sections shallower than the hand's pinch_width
+  /// (for the approach convention used) towards the fingertips, where the thumb presses them
+  /// against the fingers (CandidateGeneratorOptions::pinch_thin_objects; our extension, issue 10).
   bool pinch_thin_objects = true;
   /// Gap between the thumb's pad and an object rested against it [m], finite and >= 0
   /// (CandidateGeneratorOptions::thumb_clearance).

@@ -95,14 +95,22 @@ struct HandDescription {
   /// the approach (a cylinder's diameter) below which a section grasped from the side, rested
   /// against the thumb (thumb_side_room), is not held: the thumb's joint sits in front of the
   /// palm, and on a shallower section the curled fingertips meet the thumb in front of it
-  /// (sim/test/test_pinch_placement.cpp). 0 (absent):
-  /// no such width. Published as HandSpec::pinch_width under ApproachConvention::kPalmNormal only,
-  /// and only together with pinch_shift.
+  /// (sim/test/test_pinch_placement.cpp). 0 (absent): no such width. Published as
+  /// HandSpec::pinch_width under ApproachConvention::kPalmNormal; given together with pinch_shift.
   double pinch_width = 0.0;
   /// Optional field `pinch_shift` [m]: how far towards the fingertips (finger_direction_H) from
   /// the palm centre such a section is placed instead, so that the thumb presses it against
   /// the finger pads. 0 (absent): none.
   double pinch_shift = 0.0;
+  /// Optional field `gcp_pinch_width` [m], given together with gcp_pinch_shift: pinch_width
+  /// measured with the grasp centre point frame moved along the approach and the gcp on the
+  /// section's axis (ApproachConvention::kGraspCenterPoint, under which it is published as
+  /// HandSpec::pinch_width). 0 (absent): none.
+  double gcp_pinch_width = 0.0;
+  /// Optional field `gcp_pinch_shift` [m]: pinch_shift for the grasp centre point frame, measured
+  /// by the same sweep (published as HandSpec::pinch_shift under kGraspCenterPoint). 0 (absent):
+  /// none.
+  double gcp_pinch_shift = 0.0;
   /// Optional field `largest_end_face_diameter` (an object of preshape name to metres, each >= 0
   /// and finite, names among `preshapes`): the largest end face of a cylinder longer than the
   /// hand that a grasp along its axis closes on in force closure, measured with the palm normal

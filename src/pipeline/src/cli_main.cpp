@@ -128,8 +128,8 @@ void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
                 "Medial planner: keep every target on its structure (the palm centre's line through it), "
                 "however narrow the object");
   app->add_flag("--no-pinch", c->no_pinch,
-                "Medial planner, palm normal: rest sections thinner than the hand's pinch_width against the thumb "
-                "as wider ones, instead of placing them towards the fingertips");
+                "Medial planner: place sections shallower than the hand's pinch_width (companion file, per approach "
+                "axis) as wider ones, instead of towards the fingertips");
   app->add_flag("--both-thumb-sides", c->both_thumb_sides,
                 "Medial planner, palm normal: keep both rolls of each approach even where one puts the "
                 "straight thumb onto the object and its flip does not");

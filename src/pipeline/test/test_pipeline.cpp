@@ -130,6 +130,31 @@ TEST(Pipeline, ThinSectionsArePinchedByDefaultAndItIsRecorded) {
   EXPECT_DOUBLE_EQ(rested.params.at("pinch_thin_objects"), 0.0);
 }
 
+TEST(Pipeline, GcpFramePinchesThinSectionsByItsOwnShift) {
+  // With the gcp frame no target is rested against the thumb, so a pinched one lies exactly the
+  // hand's gcp_pinch_shift (4.5 cm, not the palm normal's 3 cm) across the approach from its
+  // structure; the prism's horizontal star approaches meet sections under its 5.5 cm gcp width.
+  mg::PlanOptions o;
+  o.object = "prismatic_box";
+  o.resolution = 0.02;
+  o.jobs = 2;
+  o.approach_axis = mg::ApproachConvention::kGraspCenterPoint;
+  mg::PlanResult pinched, kept;
+  ASSERT_TRUE(mg::plan(o, &pinched).ok());
+  o.pinch_thin_objects = false;
+  ASSERT_TRUE(mg::plan(o, &kept).ok());
+  ASSERT_EQ(pinched.grasps.size(), kept.grasps.size());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < kept.grasps.size(); ++i) {
+    const Eigen::Vector3d shift = pinched.grasps[i].target - kept.grasps[i].target;
+    if (shift.norm() < 1e-6) continue;
+    ++moved;
+    EXPECT_NEAR(shift.norm(), 0.045, 1e-9) << i;
+    EXPECT_NEAR(shift.dot(kept.grasps[i].approach.normalized()), 0.0, 1e-9) << i;
+  }
+  EXPECT_GT(moved, 0u);
+}
+
 TEST(Pipeline, ThumbSideIsChosenByDefaultAndItIsRecorded) {
   const auto [chosen, both] = plan_with_and_without("cup", 0.02, &mg::PlanOptions::choose_thumb_side);
   // The cup's handle takes one roll of the side grasps from most azimuths: fewer candidates,
