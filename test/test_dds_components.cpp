@@ -85,6 +85,12 @@ void expect_same_result(const fs::path& plan, const fs::path& dds) {
 
 std::string dds(int domain) { return " --localhost --domain " + std::to_string(domain); }
 
+/// Success once `child` printed "serving" (within 30 s); otherwise a failure carrying its log.
+::testing::AssertionResult serving(const Child& child) {
+  if (child.wait_for("serving", std::chrono::seconds(30))) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "no \"serving\" within 30 s:\n" << child.log();
+}
+
 // Every candidate exactly once: ids 0..n-1 in order, n the candidate count.
 void expect_each_candidate_once(const fs::path& file) {
   const Json j = Json::parse(read_text(file));
@@ -151,17 +157,24 @@ TEST(DdsComponents, MeshFileTravelsInlineAndGivesThePlanResult) {
 TEST(DdsComponents, OneComponentPerProcessWithThreeEvaluatorsGivesTheSameResult) {
   const test_support::ScratchDir scratch("dds_per_process");
   const fs::path& dir = scratch.path();
+  // One process after another: once in a fresh-clone CI run (2026-12-25) one of six evaluators
+  // started at the same instant never printed "serving" within 30 s, its log empty (cause not
+  // found; Fast DDS's shared-memory port set-up is a known place for such start-up races). The
+  // result, not the start-up race, is what this test is about.
   Child sampler("serve --components surface_sampler" + dds(212), dir / "sampler.log");
+  ASSERT_TRUE(serving(sampler));
   Child analyzer("serve --components medial_analyzer" + dds(212), dir / "analyzer.log");
+  ASSERT_TRUE(serving(analyzer));
   Child e1("serve --components grasp_evaluator --instance ea" + dds(212), dir / "e1.log");
+  ASSERT_TRUE(serving(e1));
   Child e2("serve --components grasp_evaluator --instance eb" + dds(212), dir / "e2.log");
+  ASSERT_TRUE(serving(e2));
   Child e3("serve --components grasp_evaluator --instance ec" + dds(212), dir / "e3.log");
+  ASSERT_TRUE(serving(e3));
   fs::create_directories(dir / "collected");
   Child collector("serve --components result_collector --out-dir '" + (dir / "collected").string() + "'" + dds(212),
                   dir / "collector.log");
-  for (const Child* c : {&sampler, &analyzer, &e1, &e2, &e3, &collector}) {
-    ASSERT_TRUE(c->wait_for("serving", std::chrono::seconds(30))) << c->log();
-  }
+  ASSERT_TRUE(serving(collector));
   const fs::path out = dir / "dds_salt_can.json";
   const fs::path log = dir / "request.log";
   ASSERT_EQ(run("request salt_can " + kPlanOptions + dds(212) + " --workers 3 --timeout 120 --out '" + out.string() + "'", log), 0)
