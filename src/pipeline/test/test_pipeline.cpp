@@ -20,6 +20,7 @@
 #include "medial_grasp/perception/paper_objects.hpp"
 #include "medial_grasp/pipeline/pipeline.hpp"
 #include "medial_grasp/pipeline/result_json.hpp"
+#include "medial_grasp/sim/hand_model.hpp"
 #include "scratch_dir.hpp"
 
 namespace mg = medial_grasp;
@@ -132,8 +133,14 @@ TEST(Pipeline, ThinSectionsArePinchedByDefaultAndItIsRecorded) {
 
 TEST(Pipeline, GcpFramePinchesThinSectionsByItsOwnShift) {
   // With the gcp frame no target is rested against the thumb, so a pinched one lies exactly the
-  // hand's gcp_pinch_shift (4.5 cm, not the palm normal's 3 cm) across the approach from its
-  // structure; the prism's horizontal star approaches meet sections under its 5.5 cm gcp width.
+  // hand's gcp_pinch_shift (ARMAR-III: 4.5 cm, not the palm normal's 3 cm) across the approach
+  // from its structure; the prism's horizontal star approaches meet sections under its 5.5 cm gcp
+  // width.
+  mg::HandModel hand;
+  ASSERT_TRUE(mg::HandModel::load_builtin("armar3_right", &hand).ok());
+  const double shift_expected = hand.description().gcp_pinch_shift;
+  ASSERT_GT(shift_expected, 0.0);
+  ASSERT_NE(shift_expected, hand.description().pinch_shift);
   mg::PlanOptions o;
   o.object = "prismatic_box";
   o.resolution = 0.02;
@@ -149,7 +156,7 @@ TEST(Pipeline, GcpFramePinchesThinSectionsByItsOwnShift) {
     const Eigen::Vector3d shift = pinched.grasps[i].target - kept.grasps[i].target;
     if (shift.norm() < 1e-6) continue;
     ++moved;
-    EXPECT_NEAR(shift.norm(), 0.045, 1e-9) << i;
+    EXPECT_NEAR(shift.norm(), shift_expected, 1e-9) << i;
     EXPECT_NEAR(shift.dot(kept.grasps[i].approach.normalized()), 0.0, 1e-9) << i;
   }
   EXPECT_GT(moved, 0u);
