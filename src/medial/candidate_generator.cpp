@@ -663,6 +663,11 @@ class Generator {
 
 void check_generator_options(const CandidateGeneratorOptions& o) {
   if (o.d_back.empty()) throw std::invalid_argument("CandidateGeneratorOptions::d_back is empty");
+  if (!o.support_normal.allFinite() || o.support_normal.norm() < 1e-12) {
+    throw std::invalid_argument("CandidateGeneratorOptions::support_normal must be finite and non-zero, got (" +
+                                std::to_string(o.support_normal.x()) + ", " + std::to_string(o.support_normal.y()) +
+                                ", " + std::to_string(o.support_normal.z()) + ")");
+  }
   if (o.adjacent_planes < 0 || o.top_bottom_planes < 0 || o.axis_azimuths < 0 ||
       o.top_rolls < 0 || o.rim_azimuths < 0) {
     throw std::invalid_argument(
@@ -748,6 +753,54 @@ bool thumb_line_blocked(const MeshQuery& mesh, const HandSpec& hand, const Eigen
 
 bool in_box(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+}
+
+/// Heuristic 6 on a flat object (CandidateGeneratorOptions::flat_top_grasps): top grasps down onto
+/// the medial sheet, one target per `spacing` along its first axis (the mean of the centres in that
+/// slab, at least kMinAxisCentres of them, inside the object when a mesh is given), the fingers
+/// along each horizontal axis and their flips.
+std::vector<Proto> flat_top_protos(const MedialAxis& medial_axis, double spacing, const HandSpec& hand,
+                                   const MeshQuery* mesh, const CandidateGeneratorOptions& o) {
+  std::vector<Proto> protos;
+  const Eigen::Vector3d up = o.support_normal.normalized();
+  const auto axes = lying_flat_axes(medial_axis, up);
+  if (!axes || !(spacing > 0.0)) return protos;
+  std::vector<Eigen::Vector3d> centres;
+  for (const auto& c : medial_axis.centers) {
+    if (c.allFinite()) centres.push_back(c);
+  }
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& c : centres) mean += c;
+  mean /= static_cast<double>(centres.size());
+  std::map<long, std::vector<Eigen::Vector3d>> slabs;
+  for (const auto& c : centres) slabs[std::lround((c - mean).dot(axes->first) / spacing)].push_back(c);
+  const Eigen::Vector3d approach = -up;
+  const std::string preshape = o.preshape.empty() ? hand.default_preshape : o.preshape;
+  for (const auto& [k, members] : slabs) {
+    (void)k;
+    if (members.size() < kMinAxisCentres) continue;
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    for (const auto& c : members) target += c;
+    target /= static_cast<double>(members.size());
+    if (mesh != nullptr && !mesh->is_inside(target)) continue;  // a bowl's sheet: the mean lies in its hollow
+    for (const Eigen::Vector3d& axis : {axes->second, axes->first}) {
+      const Eigen::Vector3d finger = axis - axis.dot(approach) * approach;
+      if (finger.norm() < 1e-9) continue;
+      const double roll = roll_for_finger_direction(approach, finger.normalized());
+      for (int flip = 0; flip < (o.flip_rolls ? 2 : 1); ++flip) {
+        Proto p;
+        p.approach = approach;
+        p.target = target;
+        p.width_point = target;
+        p.roll = wrap_angle(roll + flip * M_PI);
+        p.preshape = preshape;
+        p.heuristic = Heuristic::kTopBottom;
+        p.width_slab = 0.25 * spacing * axes->first;
+        protos.push_back(std::move(p));
+      }
+    }
+  }
+  return protos;
 }
 
 /// Size filter and d_back expansion; appends to `out` with dense ids.
@@ -892,6 +945,12 @@ CandidateSet generate_candidates(const MedialAxis& medial_axis, const std::vecto
     const auto start = std::chrono::steady_clock::now();
     Generator generator(medial_axis, *analysis, hand, mesh, options);
     auto protos = generator.run();
+    out.stage_seconds["generation"] += seconds_since(start);
+    all.insert(all.end(), std::make_move_iterator(protos.begin()), std::make_move_iterator(protos.end()));
+  }
+  if (options.top_bottom && options.flat_top_grasps && !analyses.empty()) {
+    const auto start = std::chrono::steady_clock::now();
+    auto protos = flat_top_protos(medial_axis, analyses.front()->frame.spacing, hand, mesh, options);
     out.stage_seconds["generation"] += seconds_since(start);
     all.insert(all.end(), std::make_move_iterator(protos.begin()), std::make_move_iterator(protos.end()));
   }

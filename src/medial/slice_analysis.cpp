@@ -591,4 +591,27 @@ std::optional<Eigen::Vector3d> lying_long_axis(const MedialAxis& medial_axis, co
   return axis;
 }
 
+std::optional<FlatAxes> lying_flat_axes(const MedialAxis& medial_axis, const Eigen::Vector3d& slicing_axis,
+                                        double min_variance_ratio, double max_angle) {
+  Eigen::Matrix3d cov;
+  if (!slicing_axis.allFinite() || slicing_axis.norm() < 1e-12 || !centre_covariance(medial_axis, &cov)) {
+    return std::nullopt;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+  const Eigen::Vector3d variances = solver.eigenvalues();  // increasing
+  if (!(variances(1) > 0.0) || variances(1) < min_variance_ratio * variances(0)) return std::nullopt;
+  const Eigen::Vector3d normal = solver.eigenvectors().col(0).normalized();
+  const double cos_angle = std::min(1.0, std::abs(normal.dot(slicing_axis.normalized())));
+  if (std::acos(cos_angle) > max_angle) return std::nullopt;
+  auto positive = [](Eigen::Vector3d a) {
+    Eigen::Index largest = 0;
+    a.cwiseAbs().maxCoeff(&largest);
+    return a(largest) < 0.0 ? Eigen::Vector3d(-a) : a;
+  };
+  FlatAxes axes;
+  axes.first = positive(solver.eigenvectors().col(2).normalized());
+  axes.second = positive(solver.eigenvectors().col(1).normalized());
+  return axes;
+}
+
 }  // namespace medial_grasp

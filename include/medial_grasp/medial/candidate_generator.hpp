@@ -207,6 +207,20 @@ struct CandidateGeneratorOptions {
   /// along the approach, follows the wall instead of cutting into it. On a straight wall this is
   /// the axis. False: every rim grasp approaches along the axis (issue 10 measured both).
   bool rim_along_wall = true;
+  /// Heuristic 6 on flat objects (our extension, issue 10): when the medial axis is a sheet parallel
+  /// to the support (lying_flat_axes() with support_normal: a remote, a phone or a soap bar lying
+  /// flat), also grasp it from above, approaching against support_normal. One target per slice
+  /// spacing along the sheet's first axis (the mean of the medial centres in that slab, at least
+  /// three of them, and inside the object when a mesh is given, so that a bowl's hollow is not
+  /// one), each with the fingers along the sheet's second axis and along its first, and their
+  /// flips. The paper's top grasps (§II-D.6) align the roll with the preference direction of the
+  /// planes near the top; a flat object's support planes hold its sheet whole, where the spanning
+  /// tree has no such structure (the remote, 0.022 m high: 3 planes, one preference direction on
+  /// the support and two unclassified; 12 candidates, all end-on). Needs top_bottom.
+  bool flat_top_grasps = true;
+  /// The support plane's outward normal in the object frame (finite, non-zero; normalised where
+  /// used): the paper's slicing axis (SliceAnalysisOptions::axis), which the pipeline sets.
+  Eigen::Vector3d support_normal = Eigen::Vector3d::UnitZ();
   /// Heuristic 6: an end is open when a ray cast along the axis through the ring's centre from
   /// outside first hits the object more than opening_depth_factor * rho beyond the end plane.
   double opening_depth_factor = 3.0;

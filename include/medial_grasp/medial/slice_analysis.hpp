@@ -245,4 +245,23 @@ std::optional<Eigen::Vector3d> lying_long_axis(const MedialAxis& medial_axis, co
                                                double min_variance_ratio = kLongAxisVarianceRatio,
                                                double min_angle = kLongAxisMinAngle);
 
+/// Horizontal axes of a flat object lying on the support (our extension, issue 10).
+struct FlatAxes {
+  Eigen::Vector3d first = Eigen::Vector3d::UnitX();   ///< Principal axis of the largest variance.
+  Eigen::Vector3d second = Eigen::Vector3d::UnitY();  ///< The next one.
+};
+
+/// The axes to grasp a flat lying object across (our extension, issue 10): the first two principal
+/// axes of the medial centres when the second variance is at least `min_variance_ratio` times the
+/// third's and the third axis lies within `max_angle` [rad] of `slicing_axis` (object frame,
+/// non-zero): the medial axis is a sheet parallel to the support, as a remote's, a phone's or a
+/// soap bar's. The planes parallel to the support hold such a sheet whole, in one or two planes
+/// where its spanning tree has no structure of §II-C.2, and planes across it cut sections too
+/// thin for one at rho = 1 cm. The same thresholds as lying_long_axis() (kLongAxisVarianceRatio,
+/// kLongAxisMinAngle). Empty for fewer than three finite centres, a spread that is not a sheet, a
+/// sheet tilted from the support, or a zero `slicing_axis`. Signs: the largest component positive.
+std::optional<FlatAxes> lying_flat_axes(const MedialAxis& medial_axis, const Eigen::Vector3d& slicing_axis,
+                                        double min_variance_ratio = kLongAxisVarianceRatio,
+                                        double max_angle = kLongAxisMinAngle);
+
 }  // namespace medial_grasp

@@ -102,6 +102,11 @@ struct PlanOptions {
   /// 10). Upright and round objects, every paper object and real scan among them, give no such
   /// axis and are planned as without it. The recorded slices are the support planes' alone.
   bool long_axis_slicing = true;
+  /// Medial planner: an object whose medial axis is a sheet parallel to the support (lying flat:
+  /// lying_flat_axes()) is also grasped from above across and along the sheet
+  /// (CandidateGeneratorOptions::flat_top_grasps; our extension of heuristic 6, issue 10). Other
+  /// objects are planned as without it.
+  bool flat_top_grasps = true;
   /// Number of roll angles alpha_k = 0.125 pi k of the baseline (paper eq. 1: 8).
   int rolls = 8;
   /// Ray spacing of the surface-normal baseline [m]; empty: the paper's 0.01 (0.02 salad bowl).

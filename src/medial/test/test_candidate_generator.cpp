@@ -902,6 +902,7 @@ TEST(CandidateGenerator, TopOfABoxStarWithRingThenPreferenceDirection) {
   CandidateGeneratorOptions o = one_roll();
   o.size_filter = false;  // the box is too big for the hand; the rule is what is tested here
   o.preference_direction = false;
+  o.flat_top_grasps = false;  // the four planes alone spread like a flat object's sheet
   const CandidateSet set = generate_candidates(axis, analysis, hand(), &query, o);
   // Top: one target, fingers along and across the preference direction, flipped, 2 d_back.
   std::size_t from_top = 0;
@@ -1003,6 +1004,68 @@ TEST(CandidateGenerator, UprightCylinderGetsNoLongAxis) {
     EXPECT_TRUE(with.candidates[i].approach_O.isApprox(without.candidates[i].approach_O));
     EXPECT_TRUE(with.candidates[i].target_O.isApprox(without.candidates[i].target_O));
   }
+}
+
+/// A box 0.16 x 0.05 x 0.02 lying flat and its medial sheet at half height (the sheets of its edges
+/// left out), sliced parallel to the support.
+struct FlatBox {
+  TriangleMesh mesh = ts::box(0.16, 0.05, 0.0, 0.02);
+  MeshQuery query{mesh};
+  MedialAxis axis;
+  SliceAnalysis analysis;
+  explicit FlatBox(double sheet_height = 0.01) {
+    for (double x = -0.07; x <= 0.07 + 1e-9; x += kStep) {
+      for (double y = -0.015; y <= 0.015 + 1e-9; y += kStep) {
+        axis.centers.emplace_back(x, y, sheet_height);
+        axis.radii.push_back(0.01);
+        axis.object_angles.push_back(M_PI);
+      }
+    }
+    analysis = analyze_slices(axis, slicing());
+  }
+};
+
+TEST(CandidateGenerator, FlatBoxIsAlsoGraspedFromAboveAcrossItsWidth) {
+  const FlatBox box;
+  CandidateGeneratorOptions o = one_roll();
+  EXPECT_TRUE(o.flat_top_grasps);
+  const CandidateSet with = generate_candidates(box.axis, box.analysis, hand(), &box.query, o);
+  o.flat_top_grasps = false;
+  const CandidateSet without = generate_candidates(box.axis, box.analysis, hand(), &box.query, o);
+  // One target per 1 cm along x (15 slabs), fingers along y and along x, each with its flip, two
+  // d_back values: 120 generated. Along x the box is 0.16 wide, more than the 0.10 ball: dropped.
+  EXPECT_EQ(with.generated - without.generated, 120u);
+  EXPECT_EQ(count(with, Heuristic::kTopBottom) - count(without, Heuristic::kTopBottom), 60u);
+  std::size_t from_above = 0;
+  for (const auto& c : with.candidates) {
+    if (c.heuristic != Heuristic::kTopBottom || c.approach_O.z() > -0.999) continue;
+    ++from_above;
+    EXPECT_NEAR(std::abs(finger_direction(c.approach_O, c.roll).y()), 1.0, 1e-9) << "candidate " << c.id;
+    EXPECT_NEAR(c.target_O.y(), 0.0, 1e-9);
+    EXPECT_NEAR(c.target_O.z(), 0.01, 1e-9);
+    EXPECT_LE(std::abs(c.target_O.x()), 0.07 + 1e-9);
+  }
+  EXPECT_EQ(from_above, 60u);
+  expect_dense_ids(with);
+}
+
+TEST(CandidateGenerator, FlatTopGraspsNeedTheirTargetInsideTheObject) {
+  // The same sheet 3 cm above the box (as a bowl's sheet round its hollow): no flat top grasp.
+  const FlatBox box(0.05);
+  CandidateGeneratorOptions o = one_roll();
+  const CandidateSet with = generate_candidates(box.axis, box.analysis, hand(), &box.query, o);
+  o.flat_top_grasps = false;
+  const CandidateSet without = generate_candidates(box.axis, box.analysis, hand(), &box.query, o);
+  EXPECT_EQ(with.generated, without.generated);
+}
+
+TEST(CandidateGenerator, BadSupportNormalThrows) {
+  const FlatBox box;
+  CandidateGeneratorOptions o = one_roll();
+  o.support_normal = Eigen::Vector3d::Zero();
+  EXPECT_THROW(generate_candidates(box.axis, box.analysis, hand(), &box.query, o), std::invalid_argument);
+  o.support_normal = Eigen::Vector3d(0, std::nan(""), 1);
+  EXPECT_THROW(generate_candidates(box.axis, box.analysis, hand(), &box.query, o), std::invalid_argument);
 }
 
 TEST(CandidateGenerator, SeveralAnalysesAreMergedOnce) {

@@ -379,5 +379,40 @@ TEST(LyingLongAxis, TooFewPointsOrAZeroAxisGiveNone) {
   EXPECT_FALSE(lying_long_axis(line, Eigen::Vector3d(std::nan(""), 0, 1)));
 }
 
+TEST(LyingFlatAxes, AFlatSheetGivesItsHorizontalAxes) {
+  const auto axes = lying_flat_axes(sheet(Eigen::Vector3d::UnitX(), 0.16, Eigen::Vector3d::UnitY(), 0.04),
+                                    Eigen::Vector3d::UnitZ());
+  ASSERT_TRUE(axes.has_value());
+  EXPECT_NEAR(axes->first.x(), 1.0, 1e-9);
+  EXPECT_NEAR(axes->second.y(), 1.0, 1e-9);
+}
+
+TEST(LyingFlatAxes, AnUprightOrTiltedSheetHasNone) {
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), z = Eigen::Vector3d::UnitZ();
+  EXPECT_FALSE(lying_flat_axes(sheet(x, 0.16, z, 0.04), z));
+  // Sheets about the x axis: their normal 40 and 50 degrees from z.
+  const Eigen::Vector3d at_40(0, std::cos(40.0 * M_PI / 180), std::sin(40.0 * M_PI / 180));
+  const Eigen::Vector3d at_50(0, std::cos(50.0 * M_PI / 180), std::sin(50.0 * M_PI / 180));
+  EXPECT_TRUE(lying_flat_axes(sheet(x, 0.16, at_40, 0.04), z));
+  EXPECT_FALSE(lying_flat_axes(sheet(x, 0.16, at_50, 0.04), z));
+}
+
+TEST(LyingFlatAxes, ALineOrASpreadThickerThanHalfItsWidthHasNone) {
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
+  EXPECT_FALSE(lying_flat_axes(sheet(x, 0.12, y, 0.0), z));  // a line: no second spread
+  // Two sheets 0.04 wide stacked `gap` apart: the third variance (gap / 2)^2 against (0.04)^2 / 12.
+  auto stacked = [&](double gap) {
+    MedialAxis m = sheet(x, 0.16, y, 0.04);
+    MedialAxis upper = m;
+    for (auto& c : upper.centers) c.z() += gap;
+    m.centers.insert(m.centers.end(), upper.centers.begin(), upper.centers.end());
+    m.radii.insert(m.radii.end(), upper.radii.begin(), upper.radii.end());
+    return m;
+  };
+  EXPECT_TRUE(lying_flat_axes(stacked(0.01), z));   // ratio 6.7 (the grid across 0.04: 1.67e-4 against 2.5e-5)
+  EXPECT_FALSE(lying_flat_axes(stacked(0.02), z));  // ratio 1.7
+  EXPECT_FALSE(lying_flat_axes(sheet(x, 0.16, y, 0.04), Eigen::Vector3d::Zero()));
+}
+
 }  // namespace
 }  // namespace medial_grasp

@@ -77,6 +77,7 @@ struct PlanCli {
   bool star_symmetry_per_plane = false;
   bool no_end_face_limit = false;
   bool no_long_axis = false;
+  bool no_flat_top = false;
   bool no_pinch = false;
   double resolution = 0.0, d_thresh = 0.0, d_cut = 0.0, slice_spacing = 0.0, baseline_spacing = 0.0;
   double min_object_angle_deg = medial_grasp::kSlicePlannerMinObjectAngle * 180.0 / M_PI;
@@ -143,6 +144,9 @@ void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
   app->add_flag("--no-long-axis", c->no_long_axis,
                 "Medial planner: slice parallel to the support plane only, also for an elongated object lying on it "
                 "(by default such an object is sliced along its long axis as well)");
+  app->add_flag("--no-flat-top", c->no_flat_top,
+                "Medial planner: no top grasps on a flat object's medial sheet (by default an object lying flat, a "
+                "remote or a soap bar, is also grasped from above across and along it)");
   app->add_option("--d-back", c->d_back,
                   "Back-off distances after first contact [m] (paper: 0 0.025; pitcher handle 0.07 0.08)")
       ->delimiter(',');
@@ -188,6 +192,7 @@ std::string finish_plan_cli(PlanCli* c) {
   o.star_symmetry_over_adjacent_planes = !c->star_symmetry_per_plane;
   o.end_face_limit = !c->no_end_face_limit;
   o.long_axis_slicing = !c->no_long_axis;
+  o.flat_top_grasps = !c->no_flat_top;
   o.pinch_thin_objects = !c->no_pinch;
   // Zero means "default" above; negative values are passed on so that validation names them.
   if (c->resolution < 0.0) o.resolution = c->resolution;

@@ -247,6 +247,7 @@ void record_params(const PlanOptions& o, double rho, double baseline_spacing, co
     r->params["star_symmetry_over_adjacent_planes"] = o.star_symmetry_over_adjacent_planes ? 1.0 : 0.0;
     r->params["end_face_limit"] = o.end_face_limit ? 1.0 : 0.0;
     r->params["long_axis_slicing"] = o.long_axis_slicing ? 1.0 : 0.0;
+    r->params["flat_top_grasps"] = o.flat_top_grasps ? 1.0 : 0.0;
     r->params["pinch_thin_objects"] = o.pinch_thin_objects ? 1.0 : 0.0;
   }
   r->param_lists = {{"d_back", d_back}};
@@ -487,6 +488,8 @@ Status candidate_stage(const PlanOptions& options, const LoadedPlan& loaded, con
     go.choose_thumb_side = options.choose_thumb_side;
     go.star_symmetry_over_adjacent_planes = options.star_symmetry_over_adjacent_planes;
     go.end_face_limit = options.end_face_limit;
+    go.flat_top_grasps = options.flat_top_grasps;
+    go.support_normal = analysis->frame.axis;
     if (!handle_d_back.empty()) {
       go.handle_d_back = handle_d_back;
       go.handle_box_min = in.paper.handle_box_min;

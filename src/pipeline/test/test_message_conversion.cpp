@@ -254,6 +254,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   r.options.end_face_limit = false;
   r.options.long_axis_slicing = false;
   r.options.pinch_thin_objects = false;
+  r.options.flat_top_grasps = false;
   msg::ObjectRequest m;
   ASSERT_TRUE(mg::request_to_message(r, &m).ok());
   EXPECT_EQ(m.source_kind(), msg::ObjectRequest_Constants::SOURCE_BUILTIN);
@@ -278,6 +279,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   EXPECT_FALSE(back.options.end_face_limit);
   EXPECT_FALSE(back.options.long_axis_slicing);
   EXPECT_FALSE(back.options.pinch_thin_objects);
+  EXPECT_FALSE(back.options.flat_top_grasps);
   EXPECT_FALSE(back.options.d_thresh.has_value());
 }
 

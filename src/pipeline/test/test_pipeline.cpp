@@ -211,6 +211,48 @@ TEST(Pipeline, UprightObjectsGetNoLongAxisSlicing) {
   EXPECT_DOUBLE_EQ(without.params.at("long_axis_slicing"), 0.0);
 }
 
+TEST(Pipeline, UprightObjectsGetNoFlatTopGrasps) {
+  const auto [with, without] = plan_with_and_without("salt_can", 0.02, &mg::PlanOptions::flat_top_grasps);
+  ASSERT_FALSE(with.grasps.empty());
+  ASSERT_EQ(with.grasps.size(), without.grasps.size());
+  for (std::size_t i = 0; i < with.grasps.size(); ++i) {
+    EXPECT_TRUE(with.grasps[i].approach.isApprox(without.grasps[i].approach));
+    EXPECT_EQ(with.grasps[i].force_closure, without.grasps[i].force_closure);
+  }
+  EXPECT_DOUBLE_EQ(with.params.at("flat_top_grasps"), 1.0);
+  EXPECT_DOUBLE_EQ(without.params.at("flat_top_grasps"), 0.0);
+}
+
+TEST(Pipeline, AFlatBoxIsAlsoGraspedFromAbove) {
+  // A box 0.16 x 0.05 x 0.02 lying flat (a remote): its medial axis is a sheet parallel to the
+  // support, and by default it is also grasped from above, the fingers across its width.
+  test_support::ScratchDir dir("pipeline_flat");
+  const std::string path = (dir.path() / "flat_box.obj").string();
+  {
+    std::ofstream out(path);
+    for (int k = 0; k < 8; ++k) {
+      out << "v " << ((k & 1) ? 0.08 : -0.08) << ' ' << ((k & 2) ? 0.025 : -0.025) << ' ' << ((k & 4) ? 0.02 : 0.0)
+          << '\n';
+    }
+    out << "f 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\nf 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\n"
+           "f 2 4 8\nf 2 8 6\n";
+  }
+  mg::PlanOptions o;
+  o.object = path;
+  o.jobs = 2;
+  mg::PlanResult with, without;
+  ASSERT_TRUE(mg::plan(o, &with).ok());
+  o.flat_top_grasps = false;
+  const mg::Status s = mg::plan(o, &without);
+  const auto from_above = [](const mg::PlanResult& r) {
+    std::size_t n = 0;
+    for (const auto& g : r.grasps) n += g.heuristic == "top_bottom" && g.approach.z() < -0.999;
+    return n;
+  };
+  EXPECT_GT(from_above(with), 0u);
+  EXPECT_EQ(from_above(without), 0u) << s.to_string();
+}
+
 TEST(Pipeline, ALyingCanIsAlsoGraspedRoundItsLongAxis) {
   // The salt can's mesh read with x up: it lies on its side. Slicing parallel to the support
   // alone, no circle or symmetry-axis grasp approaches from above; sliced along its long axis

@@ -270,6 +270,7 @@ Status request_to_message(const PlanRequest& request, msg::ObjectRequest* out) {
   params.emplace_back("star_symmetry_over_adjacent_planes", o.star_symmetry_over_adjacent_planes ? "true" : "false");
   params.emplace_back("end_face_limit", o.end_face_limit ? "true" : "false");
   params.emplace_back("long_axis_slicing", o.long_axis_slicing ? "true" : "false");
+  params.emplace_back("flat_top_grasps", o.flat_top_grasps ? "true" : "false");
   params.emplace_back("pinch_thin_objects", o.pinch_thin_objects ? "true" : "false");
   if (!o.d_back.empty()) {
     std::string list;
@@ -393,6 +394,7 @@ Status request_from_message(const msg::ObjectRequest& in, PlanRequest* out) {
     else if (name == "star_symmetry_over_adjacent_planes") ok = parse_bool(value, &o.star_symmetry_over_adjacent_planes);
     else if (name == "end_face_limit") ok = parse_bool(value, &o.end_face_limit);
     else if (name == "long_axis_slicing") ok = parse_bool(value, &o.long_axis_slicing);
+    else if (name == "flat_top_grasps") ok = parse_bool(value, &o.flat_top_grasps);
     else if (name == "pinch_thin_objects") ok = parse_bool(value, &o.pinch_thin_objects);
     else if (name == "baseline_spacing") ok = opt(&o.baseline_spacing);
     else if (name == "friction") ok = dbl(&o.friction);
