@@ -573,44 +573,56 @@ std::vector<Eigen::Vector3d> principal_axes(const MedialAxis& medial_axis) {
   return axes;
 }
 
-std::optional<Eigen::Vector3d> lying_long_axis(const MedialAxis& medial_axis, const Eigen::Vector3d& slicing_axis,
-                                               double min_variance_ratio, double min_angle) {
+namespace {
+
+/// The principal spread of the medial centres, with the angle [rad] each principal axis makes
+/// with `slicing_axis` (columns by increasing variance); empty for a bad axis or too few centres.
+struct Spread {
+  Eigen::Vector3d variances;  // increasing
+  Eigen::Matrix3d axes;       // unit columns
+  Eigen::Vector3d angles;     // to the slicing axis, in [0, pi/2]
+};
+
+std::optional<Spread> principal_spread(const MedialAxis& medial_axis, const Eigen::Vector3d& slicing_axis) {
   Eigen::Matrix3d cov;
   if (!slicing_axis.allFinite() || slicing_axis.norm() < 1e-12 || !centre_covariance(medial_axis, &cov)) {
     return std::nullopt;
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
-  const Eigen::Vector3d variances = solver.eigenvalues();  // increasing
-  if (!(variances(2) > 0.0) || variances(2) < min_variance_ratio * variances(1)) return std::nullopt;
-  Eigen::Vector3d axis = solver.eigenvectors().col(2).normalized();
-  const double cos_angle = std::min(1.0, std::abs(axis.dot(slicing_axis.normalized())));
-  if (std::acos(cos_angle) < min_angle) return std::nullopt;
+  Spread s;
+  s.variances = solver.eigenvalues();
+  for (int k = 0; k < 3; ++k) {
+    s.axes.col(k) = solver.eigenvectors().col(k).normalized();
+    s.angles(k) = std::acos(std::min(1.0, std::abs(s.axes.col(k).dot(slicing_axis.normalized()))));
+  }
+  return s;
+}
+
+/// `a` with its largest component positive.
+Eigen::Vector3d largest_positive(const Eigen::Vector3d& a) {
   Eigen::Index largest = 0;
-  axis.cwiseAbs().maxCoeff(&largest);
-  if (axis(largest) < 0.0) axis = -axis;
-  return axis;
+  a.cwiseAbs().maxCoeff(&largest);
+  return a(largest) < 0.0 ? Eigen::Vector3d(-a) : a;
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector3d> lying_long_axis(const MedialAxis& medial_axis, const Eigen::Vector3d& slicing_axis,
+                                               double min_variance_ratio, double min_angle) {
+  const auto s = principal_spread(medial_axis, slicing_axis);
+  if (!s || !(s->variances(2) > 0.0) || s->variances(2) < min_variance_ratio * s->variances(1)) return std::nullopt;
+  if (s->angles(2) < min_angle) return std::nullopt;
+  return largest_positive(s->axes.col(2));
 }
 
 std::optional<FlatAxes> lying_flat_axes(const MedialAxis& medial_axis, const Eigen::Vector3d& slicing_axis,
                                         double min_variance_ratio, double max_angle) {
-  Eigen::Matrix3d cov;
-  if (!slicing_axis.allFinite() || slicing_axis.norm() < 1e-12 || !centre_covariance(medial_axis, &cov)) {
-    return std::nullopt;
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
-  const Eigen::Vector3d variances = solver.eigenvalues();  // increasing
-  if (!(variances(1) > 0.0) || variances(1) < min_variance_ratio * variances(0)) return std::nullopt;
-  const Eigen::Vector3d normal = solver.eigenvectors().col(0).normalized();
-  const double cos_angle = std::min(1.0, std::abs(normal.dot(slicing_axis.normalized())));
-  if (std::acos(cos_angle) > max_angle) return std::nullopt;
-  auto positive = [](Eigen::Vector3d a) {
-    Eigen::Index largest = 0;
-    a.cwiseAbs().maxCoeff(&largest);
-    return a(largest) < 0.0 ? Eigen::Vector3d(-a) : a;
-  };
+  const auto s = principal_spread(medial_axis, slicing_axis);
+  if (!s || !(s->variances(1) > 0.0) || s->variances(1) < min_variance_ratio * s->variances(0)) return std::nullopt;
+  if (s->angles(0) > max_angle) return std::nullopt;
   FlatAxes axes;
-  axes.first = positive(solver.eigenvectors().col(2).normalized());
-  axes.second = positive(solver.eigenvectors().col(1).normalized());
+  axes.first = largest_positive(s->axes.col(2));
+  axes.second = largest_positive(s->axes.col(1));
   return axes;
 }
 
