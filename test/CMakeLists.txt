@@ -48,12 +48,12 @@ if(BUILD_TESTING)
     set(medial_grasp_cli_file $<TARGET_FILE:medial_grasp_cli>)
   endif()
 
-  # The held-out test objects of issue 10 (scripts/heldout_objects, all five sets) are closed meshes
+  # The held-out test objects of issue 10 (scripts/heldout_objects, all six sets) are closed meshes
   # that load without a warning and plan (d_back 0 alone). One test per set, started early (COST):
   # about 40 s each under the sanitizers (70 s with both d_back values, 2026-12-25).
   find_program(PYTHON3_EXECUTABLE python3)
   if(PYTHON3_EXECUTABLE)
-    foreach(set 1 2 3 4 5)
+    foreach(set 1 2 3 4 5 6)
       add_test(NAME heldout_objects_set${set}_load
                COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_heldout_objects.sh
                        ${MEDIAL_GRASP_REPO_ROOT}/scripts/heldout_objects ${medial_grasp_cli_file}

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Usage: check_heldout_objects.sh SCRIPT CLI WORKDIR SET — runs scripts/heldout_objects --set SET
-# (1 to 5) into WORKDIR and plans each of the 8 objects it writes with `medial_grasp plan` at 2 cm
+# (1 to 6) into WORKDIR and plans each of the 8 objects it writes with `medial_grasp plan` at 2 cm
 # and d_back 0 alone (half the evaluations: the check is that they load and plan, not their numbers):
 # every file must load without a warning (the loader reports open, non-manifold or duplicated
 # geometry) and plan with exit 0. The script itself refuses to write a mesh that is open,
