@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -188,6 +190,16 @@ bool parse(const json& j, const std::string& folder, HandDescription* d, std::st
     *error = "fields 'gcp_pinch_width' and 'gcp_pinch_shift' must be given together";
     return false;
   }
+  for (const auto& [field, value, shift] :
+       {std::tuple<const char*, double*, const char*>{"flat_pinch_width", &d->flat_pinch_width, "pinch_shift"},
+        {"gcp_flat_pinch_width", &d->gcp_flat_pinch_width, "gcp_pinch_shift"}}) {
+    if (!j.contains(field)) continue;
+    if (!read_positive(j, field, value, error)) return false;
+    if (!j.contains(shift)) {
+      *error = std::string("field '") + field + "' needs '" + shift + "' (the shift it places objects by)";
+      return false;
+    }
+  }
   if (!read_positive(j, "aperture", &d->aperture, error) ||
       !read_string(j, "default_preshape", &d->default_preshape, error)) {
     return false;
@@ -315,6 +327,7 @@ HandSpec HandDescription::to_hand_spec(ApproachConvention convention) const {
   const bool gcp = convention == ApproachConvention::kGraspCenterPoint;
   spec.pinch_width = gcp ? gcp_pinch_width : pinch_width;
   spec.pinch_shift = gcp ? gcp_pinch_shift : pinch_shift;
+  spec.flat_pinch_width = gcp ? gcp_flat_pinch_width : flat_pinch_width;
   return spec;
 }
 

@@ -29,6 +29,8 @@ medial_grasp_sim_test(test_largest_ball)
 medial_grasp_sim_test(test_largest_end_face)
 # Thin sections: the width below which the palm grasp fails, and the pinch placement's shift.
 medial_grasp_sim_test(test_pinch_placement)
+# Flat objects from above: the width below which the pinch placement holds better than resting.
+medial_grasp_sim_test(test_flat_top_placement)
 # HandCollision's local triangle lists (private header) against FCL's tree search.
 medial_grasp_sim_test(test_hand_collision)
 target_include_directories(test_hand_collision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)

@@ -206,6 +206,14 @@ TEST_F(HandModelErrors, GcpPinchFiguresComeTogether) {
   expect_rejected(R"(, "gcp_pinch_shift": 0.05)", {"gcp_pinch_width", "gcp_pinch_shift", "together"});
 }
 
+TEST_F(HandModelErrors, FlatPinchWidthNeedsItsShift) {
+  expect_rejected(R"(, "flat_pinch_width": 0.06)", {"flat_pinch_width", "pinch_shift"});
+  expect_rejected(R"(, "pinch_width": 0.05, "pinch_shift": 0.03, "gcp_flat_pinch_width": 0.06)",
+                  {"gcp_flat_pinch_width", "gcp_pinch_shift"});
+  expect_rejected(R"(, "pinch_width": 0.05, "pinch_shift": 0.03, "flat_pinch_width": -1)",
+                  {"flat_pinch_width", "positive finite"});
+}
+
 TEST_F(HandModelErrors, PreshapeOutsideLimits) {
   const Status s = load(base() + joint("j", "revolute", "palm", "finger"),
                         R"(, "preshapes": {"open": {"tool_frame": "palm", "joints": {"j": 2.0}}})");

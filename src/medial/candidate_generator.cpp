@@ -49,6 +49,9 @@ struct Proto {
   /// width is the largest over the lines through width_point and width_point +- width_slab (a
   /// line exactly in a face plane, e.g. the top slice of a rim, sees no hit).
   Eigen::Vector3d width_slab = Eigen::Vector3d::Zero();
+  /// A flat top grasp (CandidateGeneratorOptions::flat_top_grasps): pinched by its width across
+  /// the fingers against HandSpec::flat_pinch_width, not by its depth along the approach.
+  bool flat_top = false;
 };
 
 double wrap_angle(double a) {
@@ -796,6 +799,7 @@ std::vector<Proto> flat_top_protos(const MedialAxis& medial_axis, double spacing
         p.preshape = preshape;
         p.heuristic = Heuristic::kTopBottom;
         p.width_slab = 0.25 * spacing * axes->first;
+        p.flat_top = true;
         protos.push_back(std::move(p));
       }
     }
@@ -856,7 +860,10 @@ void finish(std::vector<Proto>&& protos, const HandSpec& hand, const MeshQuery* 
               p.width != GraspWidth::kEndFace &&
               (p.width_slab.norm() < 1e-12 ||
                std::abs(p.approach.normalized().dot(p.width_slab.normalized())) <= std::sin(o.pinch_max_tilt));
-      if (pinch) {
+      if (pinch && p.flat_top && hand.flat_pinch_width > 0.0) {
+        // From above a flat object is always shallow: its width across the fingers decides.
+        pinch = width < hand.flat_pinch_width;
+      } else if (pinch) {
         // The section's depth along the approach: what lies between the palm and the thumb.
         const double depth = std::max({object_width(*mesh, p.target, p.approach),
                                        object_width(*mesh, p.target + p.width_slab, p.approach),

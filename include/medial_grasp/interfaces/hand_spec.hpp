@@ -48,6 +48,12 @@ struct HandSpec {
   /// plane normal to the approach) from the line the hand's point travels on such an object is
   /// placed instead [m], so that the thumb presses it against the finger pads. 0 with pinch_width.
   double pinch_shift = 0.0;
+  /// Width across the fingers below which a flat object grasped from above is placed pinch_shift
+  /// towards the fingertips instead of where the approach convention puts it [m] (heuristic 7's
+  /// placement of the flat top grasps, CandidateGeneratorOptions::flat_top_grasps): from above a
+  /// flat object is always shallow, and its width decides. 0: the hand publishes none for this
+  /// convention, and flat top grasps are placed as every other grasp.
+  double flat_pinch_width = 0.0;
   /// Largest end face [m], per preshape name, that the hand closes on in force closure when it
   /// approaches along the axis of an object longer than the hand (heuristic 7's limit for the top
   /// and bottom grasps along the axis, §II-D.6). A preshape not in the map is limited by

@@ -111,6 +111,16 @@ struct HandDescription {
   /// by the same sweep (published as HandSpec::pinch_shift under kGraspCenterPoint). 0 (absent):
   /// none.
   double gcp_pinch_shift = 0.0;
+  /// Optional field `flat_pinch_width` [m]: with the palm normal along the approach, the width
+  /// across the fingers below which a flat box grasped from above holds better pinched
+  /// (pinch_shift towards the fingertips) than rested against the thumb
+  /// (sim/test/test_flat_top_placement.cpp). Published as HandSpec::flat_pinch_width under
+  /// ApproachConvention::kPalmNormal; needs pinch_width and pinch_shift. 0 (absent): none.
+  double flat_pinch_width = 0.0;
+  /// Optional field `gcp_flat_pinch_width` [m]: flat_pinch_width with the grasp centre point
+  /// frame (against the gcp on the middle; published under kGraspCenterPoint); needs
+  /// gcp_pinch_width and gcp_pinch_shift. 0 (absent): none.
+  double gcp_flat_pinch_width = 0.0;
   /// Optional field `largest_end_face_diameter` (an object of preshape name to metres, each >= 0
   /// and finite, names among `preshapes`): the largest end face of a cylinder longer than the
   /// hand that a grasp along its axis closes on in force closure, measured with the palm normal

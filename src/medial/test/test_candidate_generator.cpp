@@ -1059,6 +1059,36 @@ TEST(CandidateGenerator, FlatTopGraspsNeedTheirTargetInsideTheObject) {
   EXPECT_EQ(with.generated, without.generated);
 }
 
+/// The flat box's top grasps from above (fingers across its 0.05 m width) with a hand that pinches
+/// sections shallower than 0.05 m and flat objects narrower than `flat_width`, 3 cm: their target
+/// shifts along the finger direction (none rested: the hand has no thumb room).
+std::vector<double> flat_top_shifts(double flat_width) {
+  const FlatBox box;
+  HandSpec h = hand();
+  h.pinch_width = 0.05;
+  h.pinch_shift = 0.03;
+  h.flat_pinch_width = flat_width;
+  const CandidateSet set = generate_candidates(box.axis, box.analysis, h, &box.query, one_roll());
+  std::vector<double> shifts;
+  for (const auto& c : set.candidates) {
+    if (c.heuristic != Heuristic::kTopBottom || c.approach_O.z() > -0.999) continue;
+    shifts.push_back(c.target_O.y() * finger_direction(c.approach_O, c.roll).y());
+  }
+  EXPECT_FALSE(shifts.empty());
+  return shifts;
+}
+
+TEST(CandidateGenerator, FlatTopGraspNarrowerThanTheFlatPinchWidthIsPinched) {
+  for (double s : flat_top_shifts(0.07)) EXPECT_NEAR(s, -0.03, 1e-9);
+}
+
+TEST(CandidateGenerator, FlatTopGraspIsPinchedByItsWidthNotItsDepth) {
+  // 0.02 m deep along the approach, under the 0.05 m pinch width, but 0.05 m wide: not pinched.
+  for (double s : flat_top_shifts(0.04)) EXPECT_NEAR(s, 0.0, 1e-9);
+  // Without the flat figure the depth decides, as for every other grasp.
+  for (double s : flat_top_shifts(0.0)) EXPECT_NEAR(s, -0.03, 1e-9);
+}
+
 TEST(CandidateGenerator, BadSupportNormalThrows) {
   const FlatBox box;
   CandidateGeneratorOptions o = one_roll();
