@@ -50,7 +50,8 @@ if(BUILD_TESTING)
 
   # The held-out test objects of issue 10 (scripts/heldout_objects, all six sets) are closed meshes
   # that load without a warning and plan (d_back 0 alone). One test per set, started early (COST):
-  # about 40 s each under the sanitizers (70 s with both d_back values, 2026-12-25).
+  # about 40 s each under the sanitizers (70 s with both d_back values, 2026-12-25), where
+  # scripts/sanitize runs set 1 alone.
   find_program(PYTHON3_EXECUTABLE python3)
   if(PYTHON3_EXECUTABLE)
     foreach(set 1 2 3 4 5 6)
