@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "medial_grasp/sim/grasp_executor.hpp"
+#include "placement_sweep.hpp"
 
 namespace medial_grasp {
 namespace {
@@ -45,8 +46,6 @@ const std::string kModels = MEDIAL_GRASP_MODELS_SOURCE_DIR;
 constexpr double kLength = 0.16;
 /// Height of the test boxes [m]: a remote's or a wallet's.
 constexpr double kThickness = 0.02;
-/// Gap between the thumb's pad and a rested object [m] (CandidateGeneratorOptions::thumb_clearance).
-constexpr double kThumbClearance = 0.01;
 /// Longest edge of the boxes' cells [m], as the held-out shapes' meshes.
 constexpr double kEdge = 0.005;
 
@@ -89,7 +88,7 @@ TriangleMesh fine_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return m;
 }
 
-enum class Placement { kRested, kPinched };
+using test::Placement;
 
 /// Number of the four top grasps (fingers across the width both ways, d_back 0 and 0.025 m) on a
 /// flat box `width` wide that are force closure with the hand moved by `convention` and the
@@ -118,7 +117,7 @@ int closing_grasps(const HandModel& hand, ApproachConvention convention, double 
       c.roll = roll;
       c.target_O = Eigen::Vector3d(0, 0, kThickness / 2);
       if (placement == Placement::kRested) {
-        const double shift = spec.thumb_side_room - kThumbClearance - 0.5 * width;
+        const double shift = spec.thumb_side_room - test::kThumbClearance - 0.5 * width;
         if (shift > 0.0) c.target_O += shift * finger;
       } else {
         c.target_O -= spec.pinch_shift * finger;
@@ -132,24 +131,15 @@ int closing_grasps(const HandModel& hand, ApproachConvention convention, double 
   return closing;
 }
 
-class FlatTopPlacement : public ::testing::TestWithParam<ApproachConvention> {
+class FlatTopPlacement : public test::PlacementSweepTest {
  protected:
   void SetUp() override {
-    const Status s = HandModel::load(kModels + "/armar3_hand.hand.json", &hand_);
-    ASSERT_TRUE(s.ok()) << s.to_string();
-    spec_ = hand_.description().to_hand_spec(GetParam());
-    std::printf("%s, %.3f m high: width / closing top grasps of 4: rested, pinched %.3f m\n",
-                GetParam() == ApproachConvention::kPalmNormal ? "palm normal" : "gcp frame", kThickness,
-                spec_.pinch_shift);
-    for (double w : widths()) {
-      rested_.push_back(closing_grasps(hand_, GetParam(), w, Placement::kRested));
-      pinched_.push_back(closing_grasps(hand_, GetParam(), w, Placement::kPinched));
-      std::printf("  %.3f  %d  %d\n", w, rested_.back(), pinched_.back());
-    }
+    ASSERT_NO_FATAL_FAILURE(load_hand());
+    char title[160];
+    std::snprintf(title, sizeof title, "%s, %.3f m high: width / closing top grasps of 4: rested, pinched %.3f m",
+                  convention_name(), kThickness, spec_.pinch_shift);
+    sweep(title, widths(), closing_grasps);
   }
-  HandModel hand_;
-  HandSpec spec_;
-  std::vector<int> rested_, pinched_;
 };
 
 INSTANTIATE_TEST_SUITE_P(BothConventions, FlatTopPlacement,

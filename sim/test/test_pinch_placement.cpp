@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "medial_grasp/sim/grasp_executor.hpp"
+#include "placement_sweep.hpp"
 #include "test_shapes.hpp"
 
 namespace medial_grasp {
@@ -45,8 +46,6 @@ const std::string kModels = MEDIAL_GRASP_MODELS_SOURCE_DIR;
 
 /// Length of the test cylinders [m]: the fingers' row (0.093 m) fits well inside it.
 constexpr double kLength = 0.20;
-/// Gap between the thumb's pad and a rested object [m] (CandidateGeneratorOptions::thumb_clearance).
-constexpr double kThumbClearance = 0.01;
 /// Longest edge of the test cylinders' sections [m]: 5 mm, as the paper objects' and the held-out
 /// shapes' meshes. The pinches close on chords off the axis, near the friction cone's edge, and a
 /// finer mesh (96 sides) closes some that the objects' facets do not (gcp frame: a 0.05 m cylinder
@@ -58,7 +57,7 @@ constexpr double kWidest = 0.070;
 /// Diameters swept [m]: 0.020 to kWidest in 5 mm steps.
 std::vector<double> diameters() { return test::diameter_sweep(20, 70, 5); }
 
-enum class Placement { kRested, kPinched };
+using test::Placement;
 
 /// Number of the four side grasps (roll +-pi/2, d_back 0 and 0.025 m) on a cylinder of `diameter`
 /// that are force closure with the hand moved by `convention` and the target placed as `placement`
@@ -86,7 +85,7 @@ int closing_grasps(const HandModel& hand, ApproachConvention convention, double 
       Eigen::Vector3d finger = executor.hand_orientation(c.approach_O, roll) * hand.description().finger_direction_H;
       finger = (finger - finger.dot(c.approach_O) * c.approach_O).normalized();
       if (placement == Placement::kRested) {
-        const double shift = spec.thumb_side_room - kThumbClearance - 0.5 * diameter;
+        const double shift = spec.thumb_side_room - test::kThumbClearance - 0.5 * diameter;
         if (shift > 0.0) c.target_O += shift * finger;
       } else {
         c.target_O -= spec.pinch_shift * finger;
@@ -99,23 +98,15 @@ int closing_grasps(const HandModel& hand, ApproachConvention convention, double 
   return closing;
 }
 
-class PinchPlacement : public ::testing::TestWithParam<ApproachConvention> {
+class PinchPlacement : public test::PlacementSweepTest {
  protected:
   void SetUp() override {
-    const Status s = HandModel::load(kModels + "/armar3_hand.hand.json", &hand_);
-    ASSERT_TRUE(s.ok()) << s.to_string();
-    spec_ = hand_.description().to_hand_spec(GetParam());
-    std::printf("%s: diameter / closing grasps of 4: rested, pinched %.3f m towards the fingertips\n",
-                GetParam() == ApproachConvention::kPalmNormal ? "palm normal" : "gcp frame", spec_.pinch_shift);
-    for (double d : diameters()) {
-      rested_.push_back(closing_grasps(hand_, GetParam(), d, Placement::kRested));
-      pinched_.push_back(closing_grasps(hand_, GetParam(), d, Placement::kPinched));
-      std::printf("  %.3f  %d  %d\n", d, rested_.back(), pinched_.back());
-    }
+    ASSERT_NO_FATAL_FAILURE(load_hand());
+    char title[160];
+    std::snprintf(title, sizeof title, "%s: diameter / closing grasps of 4: rested, pinched %.3f m towards the fingertips",
+                  convention_name(), spec_.pinch_shift);
+    sweep(title, diameters(), closing_grasps);
   }
-  HandModel hand_;
-  HandSpec spec_;
-  std::vector<int> rested_, pinched_;
 };
 
 INSTANTIATE_TEST_SUITE_P(BothConventions, PinchPlacement,
