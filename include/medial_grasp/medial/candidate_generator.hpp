@@ -216,7 +216,7 @@ struct CandidateGeneratorOptions {
   /// flips. The paper's top grasps (§II-D.6) align the roll with the preference direction of the
   /// planes near the top; a flat object's support planes hold its sheet whole, where the spanning
   /// tree has no such structure (the remote, 0.022 m high: 3 planes, one preference direction on
-  /// the support and two unclassified; 12 candidates, all end-on). Heuristic 7 filters them like
+  /// the support and two unclassified; 12 candidates, all from one star at one end). Heuristic 7 filters them like
   /// every other grasp; its pinch placement (pinch_thin_objects) takes them by their width across
   /// the fingers against HandSpec::flat_pinch_width instead of their depth along the approach (from
   /// above a flat object is always shallow): narrower ones are moved pinch_shift towards the
