@@ -179,6 +179,10 @@ TEST(FlatTopFigures, PublishedPerConvention) {
             hand.description().flat_pinch_width);
   EXPECT_EQ(hand.description().to_hand_spec(ApproachConvention::kGraspCenterPoint).flat_pinch_width,
             hand.description().gcp_flat_pinch_width);
+  // Both conventions publish a figure (the two are equal, so a swap between them is not caught here;
+  // BothConventions/FlatTopPlacement.* measures each against its own sweep).
+  EXPECT_GT(hand.description().flat_pinch_width, 0.0);
+  EXPECT_GT(hand.description().gcp_flat_pinch_width, 0.0);
   HandModel left;
   ASSERT_TRUE(HandModel::load(kModels + "/armar3_hand_left.hand.json", &left).ok());
   EXPECT_EQ(left.description().flat_pinch_width, hand.description().flat_pinch_width);
