@@ -106,6 +106,8 @@ struct GraspExecutor::Impl {
   double reach(const std::string& preshape, const Eigen::VectorXd& q);
   double min_object_distance(const std::vector<Eigen::Isometry3d>& X_OL, const Eigen::Vector3d& shift);
   double lower_bound(int link, const Eigen::Isometry3d& X_OL) const;
+  // Height of the link's lowest bounding-box corner above the support plane at X_OL [m].
+  double support_height(int link, const Eigen::Isometry3d& X_OL) const;
   LinkProximity query(int link, const Eigen::Isometry3d& X_OL, double cutoff);
   LinkProximity local_query(int link, const Eigen::Isometry3d& X_OL, double cutoff);
   GraspResult run(const GraspCandidate& candidate, const Eigen::Matrix3d* R_noise,
@@ -224,6 +226,12 @@ double GraspExecutor::Impl::lower_bound(int link, const Eigen::Isometry3d& X_OL)
   double moved = 0.0;
   for (const auto& c : collision.corners_L(link)) moved = std::max(moved, (X_OL * c - b.X_OL * c).squaredNorm());
   return b.distance - std::sqrt(moved);
+}
+
+double GraspExecutor::Impl::support_height(int link, const Eigen::Isometry3d& X_OL) const {
+  double lowest = kInf;
+  for (const auto& c : collision.corners_L(link)) lowest = std::min(lowest, options.support_normal.dot(X_OL * c));
+  return lowest - options.support_offset;
 }
 
 LinkProximity GraspExecutor::Impl::query(int link, const Eigen::Isometry3d& X_OL, double cutoff) {
@@ -392,6 +400,17 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
   double t = 0.0;
   bool contact = false;
   int steps = 0;
+  // With the table: its distance at approach parameter t is height0 + t (n . Pd), a rigid
+  // translation; a second obstacle beside the object.
+  double height0 = kInf;
+  if (options.support_obstacle) {
+    for (int link : shape_links) height0 = std::min(height0, support_height(link, X0[static_cast<std::size_t>(link)]));
+  }
+  const double height_rate = options.support_normal.dot(Pd);
+  const bool starts_below = height0 <= 0.0;
+  auto approach_distance = [&](double at) {
+    return std::min(min_object_distance(X0, at * Pd), height0 + at * height_rate);
+  };
   // The approach does not depend on d_back: reuse the last one for the same (Pd, Pt, roll, preshape).
   ApproachCache& cache = approach_cache;
   const bool cacheable = R_noise == nullptr;
@@ -406,9 +425,9 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
     steps = cache.steps;
     bounds = cache.bounds;
   }
-  while (!reuse && t <= t_max && steps < options.max_approach_iterations) {
+  while (!reuse && !starts_below && t <= t_max && steps < options.max_approach_iterations) {
     ++steps;
-    const double d = min_object_distance(X0, t * Pd);
+    const double d = approach_distance(t);
     if (d <= band && d > 0.0) {
       contact = true;
       break;
@@ -422,7 +441,7 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
     // Short conservative step (sliding past the object): take a verified step instead, growing
     // while nothing is hit, and bisect on penetration.
     double lo = t, hi = t + verified;
-    const double d_hi = min_object_distance(X0, hi * Pd);
+    const double d_hi = approach_distance(hi);
     ++steps;
     if (d_hi > band) {
       t = hi;
@@ -436,7 +455,7 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
     }
     for (int k = 0; k < 40; ++k) {
       const double mid = 0.5 * (lo + hi);
-      const double d_mid = min_object_distance(X0, mid * Pd);
+      const double d_mid = approach_distance(mid);
       ++steps;
       if (d_mid <= 0.0) {
         hi = mid;
@@ -464,6 +483,7 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
   }
   result.approach_steps = steps;
   result.approach_contact = contact;
+  result.starts_below_support = starts_below;
   result.approach_ms = ms_since(t_start);
 
   // Without contact: report the pose with the palm centre at the target, fingers in the preshape.
@@ -531,6 +551,7 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
               dist_static[li] = std::min(dist_static[li], d);
             }
           }
+          if (options.support_obstacle) dist_static[li] = std::min(dist_static[li], support_height(link, X[li]));
           if (std::min({dist_obj[li], dist_static[li], dist_moving[li]}) <= 0.0) penetrating = true;
         }
         if (penetrating) {
@@ -668,13 +689,9 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
     }
   }
   // Support plane.
-  const Eigen::Vector3d& n_s = options.support_normal;
+  result.touches_support = starts_below;
   for (int link : shape_links) {
-    for (const auto& c : collision.corners_L(link)) {
-      if (n_s.dot(X[static_cast<std::size_t>(link)] * c) < options.support_offset + options.support_tolerance) {
-        result.touches_support = true;
-      }
-    }
+    if (support_height(link, X[static_cast<std::size_t>(link)]) < options.support_tolerance) result.touches_support = true;
   }
   result.close_ms = ms_since(t_close_start);
 

@@ -23,6 +23,8 @@ medial_grasp_sim_test(test_grasp_quality_random)
 medial_grasp_sim_test(test_hand_model)
 medial_grasp_sim_test(test_hand_model_errors)
 medial_grasp_sim_test(test_grasp_executor)
+# The support plane as a table (ExecutorOptions::support_obstacle).
+medial_grasp_sim_test(test_support_obstacle)
 # Largest graspable cylinder / sphere diameter (heuristic 7's hand figure), measured by execution.
 medial_grasp_sim_test(test_largest_ball)
 # Largest graspable end face per preshape (heuristic 7's figure for top grasps along the axis).

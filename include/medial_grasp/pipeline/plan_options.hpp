@@ -139,6 +139,10 @@ struct PlanOptions {
   /// thumb and fingers). Applies to every planner alike; heuristic 7 (medial and grid planners)
   /// uses the largest ball measured under it (HandDescription::largest_ball_diameter_for).
   ApproachConvention approach_axis = ApproachConvention::kPalmNormal;
+  /// Evaluate on a table: the support plane (the object's lowest point along its up axis) is a
+  /// solid obstacle for the hand (ExecutorOptions::support_obstacle; our extension, off by default
+  /// because the paper's scene has none). Every planner alike; the candidates do not change.
+  bool support_obstacle = false;
   /// Worker threads for the evaluation; 0: every core.
   int jobs = 0;
   /// Also rank the K best grasps by robust quality (0: none).

@@ -66,6 +66,13 @@ struct ExecutorOptions {
   Eigen::Vector3d support_normal = Eigen::Vector3d::UnitZ();
   double support_offset = 0.0;
   double support_tolerance = 0.0;
+  /// The support plane is a solid table (our extension; the paper's OpenRAVE scene has none, so
+  /// off by default): the approach stops where a link meets the table as where it meets the
+  /// object, and the hand is closed from there; a finger joint stops when a link it moves reaches
+  /// the table; a hand that starts the approach partly below the table is not executed (no
+  /// contact, not force closure, GraspResult::touches_support and ::starts_below_support set).
+  /// Link heights are those of their shapes' bounding-box corners (exact for boxes).
+  bool support_obstacle = false;
   /// Quality parameters (friction 0.5, 8 cone edges).
   QualityOptions quality;
   /// Robust quality noise model.

@@ -30,8 +30,12 @@ struct RobustQuality {
 struct GraspResult {
   /// The candidate as given (id, heuristic, approach, target, roll, preshape, d_back, slice).
   GraspCandidate candidate;
-  /// True when the approach met the object (false: the hand passed it; no closing was done).
+  /// True when the approach met the object, or with ExecutorOptions::support_obstacle the table
+  /// (false: the hand passed it; no closing was done).
   bool approach_contact = false;
+  /// With ExecutorOptions::support_obstacle: the hand's start pose reaches below the support plane,
+  /// so the candidate was not executed.
+  bool starts_below_support = false;
   /// X_OH: pose of hand_base in the object frame after approach, back-off and closing.
   Eigen::Isometry3d X_OH = Eigen::Isometry3d::Identity();
   /// Pre-grasp pose: X_OH moved back along -Pd by ExecutorOptions::pregrasp_distance.
@@ -43,7 +47,8 @@ struct GraspResult {
   std::vector<std::string> joint_names;
   std::vector<double> preshape_joints;
   std::vector<double> final_joints;
-  /// True when some hand link reaches below the support plane at X_OH (flagged, not dropped).
+  /// True when some hand link reaches below the support plane at X_OH (flagged, not dropped), or
+  /// when starts_below_support.
   bool touches_support = false;
   /// Contacts (position on the object, normal into the object, link), merged per link.
   std::vector<Contact> contacts;

@@ -106,6 +106,9 @@ void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
   app->add_flag("--left", o.left_hand, "Use the left hand (mirror image)");
   app->add_option("--friction", o.friction, "Coulomb friction coefficient mu (paper: 0.5)")->capture_default_str();
   app->add_option("--cone-edges", o.cone_edges, "Edges of the linearised friction cone")->capture_default_str();
+  app->add_flag("--table", o.support_obstacle,
+                "Evaluate on a table: the support plane is a solid obstacle for the hand (approach and closing stop on "
+                "it; a hand starting below it is not executed). Off: the paper's scene, the object alone");
   app->add_option("--approach-axis", c->approach_axis,
                   "Hand axis moved along the approach direction: palm_normal (Berenson et al.) or gcp "
                   "(the hand model's grasp centre point frame: axis and point)")

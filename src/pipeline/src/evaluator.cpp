@@ -30,6 +30,7 @@ class SimEvaluator final : public CandidateEvaluator {
     eo.convention = options.approach_axis;
     eo.support_normal = Eigen::Vector3d::UnitZ();
     eo.support_offset = info.bbox_min.z();  // The object stands on its support plane.
+    eo.support_obstacle = options.support_obstacle;
     eo.robust.samples = options.robust_samples;
     eo.robust.friction_mean = options.friction;
     eo.robust.seed = options.seed;

@@ -231,6 +231,7 @@ void record_params(const PlanOptions& o, double rho, double baseline_spacing, co
                {"rolls", o.rolls},
                {"baseline_spacing", baseline_spacing},
                {"jitter", o.jitter ? 1.0 : 0.0},
+               {"support_obstacle", o.support_obstacle ? 1.0 : 0.0},
                {"top", o.top},
                {"robust_samples", o.robust_samples},
                {"time_budget_s", o.time_budget_s}};

@@ -255,6 +255,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   r.options.long_axis_slicing = false;
   r.options.pinch_thin_objects = false;
   r.options.flat_top_grasps = false;
+  r.options.support_obstacle = true;
   msg::ObjectRequest m;
   ASSERT_TRUE(mg::request_to_message(r, &m).ok());
   EXPECT_EQ(m.source_kind(), msg::ObjectRequest_Constants::SOURCE_BUILTIN);
@@ -280,6 +281,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   EXPECT_FALSE(back.options.long_axis_slicing);
   EXPECT_FALSE(back.options.pinch_thin_objects);
   EXPECT_FALSE(back.options.flat_top_grasps);
+  EXPECT_TRUE(back.options.support_obstacle);
   EXPECT_FALSE(back.options.d_thresh.has_value());
 }
 

@@ -131,6 +131,34 @@ TEST(Pipeline, ThinSectionsArePinchedByDefaultAndItIsRecorded) {
   EXPECT_DOUBLE_EQ(rested.params.at("pinch_thin_objects"), 0.0);
 }
 
+TEST(Pipeline, OnATableNoGraspHoldsBelowItAndItIsRecorded) {
+  mg::PlanOptions o;
+  EXPECT_FALSE(o.support_obstacle) << "the paper's scene has no table";
+  o.object = "salt_can";
+  o.resolution = 0.02;
+  o.jobs = 2;
+  mg::PlanResult plain, table;
+  ASSERT_TRUE(mg::plan(o, &plain).ok());
+  o.support_obstacle = true;
+  ASSERT_TRUE(mg::plan(o, &table).ok());
+  // The same candidates, evaluated on the table: the side grasps low on the can and the grasps
+  // from below start under it and fail; no force-closure grasp reaches below it.
+  ASSERT_EQ(plain.grasps.size(), table.grasps.size());
+  std::size_t plain_below = 0, table_below = 0, table_fc = 0;
+  for (std::size_t i = 0; i < table.grasps.size(); ++i) {
+    EXPECT_EQ(plain.grasps[i].target, table.grasps[i].target);
+    plain_below += plain.grasps[i].touches_support;
+    table_below += table.grasps[i].touches_support;
+    table_fc += table.grasps[i].force_closure;
+    EXPECT_FALSE(table.grasps[i].force_closure && table.grasps[i].touches_support) << "grasp " << i;
+  }
+  EXPECT_GT(plain_below, 0u);
+  EXPECT_GT(table_below, 0u);
+  EXPECT_GT(table_fc, 0u);
+  EXPECT_DOUBLE_EQ(plain.params.at("support_obstacle"), 0.0);
+  EXPECT_DOUBLE_EQ(table.params.at("support_obstacle"), 1.0);
+}
+
 TEST(Pipeline, GcpFramePinchesThinSectionsByItsOwnShift) {
   // With the gcp frame no target is rested against the thumb, so a pinched one lies exactly the
   // hand's gcp_pinch_shift (ARMAR-III: 4.5 cm, not the palm normal's 3 cm) across the approach
