@@ -21,6 +21,8 @@ namespace medial_grasp {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// sin(10 deg): the steepest rise along Pd (an approach from below) that ExecutorOptions::support_lift raises.
+constexpr double kMaxLiftedRise = 0.17364817766693033;
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -87,6 +89,8 @@ struct GraspExecutor::Impl {
   // tree search; rebuilt when the link has moved too far for the list to be complete).
   std::vector<LocalTriangles> local;
   bool use_local = false;
+  // Height of the object's highest vertex above the support plane [m].
+  double object_top = kInf;
   // Approach: links whose coarse bound is below this use local lists too [m].
   static constexpr double kApproachListReach = 0.02;
 
@@ -116,6 +120,8 @@ struct GraspExecutor::Impl {
 };
 
 void GraspExecutor::Impl::setup() {
+  object_top = -kInf;
+  for (const auto& v : object->mesh().vertices) object_top = std::max(object_top, options.support_normal.dot(v) - options.support_offset);
   const auto& links = model->links();
   // The gcp frame is fixed to the hand base: any preshape gives its point.
   const std::string& preshape = model->description().default_preshape;
@@ -376,7 +382,28 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
   };
 
   // 1-2. Approach: link poses from Simbody once, then translated along Pd (a rigid motion).
-  const std::vector<Eigen::Isometry3d> X0 = kinematics.link_poses(q0, base_at(0.0));
+  std::vector<Eigen::Isometry3d> X0 = kinematics.link_poses(q0, base_at(0.0));
+  // With the table: its distance at approach parameter t is height0 + t (n . Pd), a rigid
+  // translation; a second obstacle beside the object.
+  const Eigen::Vector3d& n_support = options.support_normal;
+  double height0 = kInf;
+  if (options.support_obstacle) {
+    for (int link : shape_links) height0 = std::min(height0, support_height(link, X0[static_cast<std::size_t>(link)]));
+  }
+  const double height_rate = n_support.dot(Pd);
+  // A level approach or one from above that would start under the table is raised to clear it,
+  // the whole path at once (base_at follows Pt), if its target stays within the object's height.
+  if (options.support_obstacle && options.support_lift > 0.0 && height0 <= 0.0 && height_rate <= kMaxLiftedRise) {
+    const double lift = options.support_lift - height0;
+    if (n_support.dot(Pt) - options.support_offset + lift <= object_top) {
+      Pt += lift * n_support;
+      for (auto& X : X0) X.translation() += lift * n_support;
+      height0 = options.support_lift;
+      result.candidate.target_O += lift * n_support;
+      result.support_lift = lift;
+    }
+  }
+  const bool starts_below = height0 <= 0.0;
   const double band = options.contact_band_max;
   const double gap = target_gap();
   // Verified (non-conservative) steps shorter than every link's thickness along Pd cannot carry a
@@ -400,14 +427,6 @@ GraspResult GraspExecutor::Impl::run(const GraspCandidate& candidate, const Eige
   double t = 0.0;
   bool contact = false;
   int steps = 0;
-  // With the table: its distance at approach parameter t is height0 + t (n . Pd), a rigid
-  // translation; a second obstacle beside the object.
-  double height0 = kInf;
-  if (options.support_obstacle) {
-    for (int link : shape_links) height0 = std::min(height0, support_height(link, X0[static_cast<std::size_t>(link)]));
-  }
-  const double height_rate = options.support_normal.dot(Pd);
-  const bool starts_below = height0 <= 0.0;
   auto approach_distance = [&](double at) {
     return std::min(min_object_distance(X0, at * Pd), height0 + at * height_rate);
   };
@@ -712,7 +731,8 @@ GraspExecutor::GraspExecutor(const HandModel& model, const GraspObject& object, 
   const auto& o = options;
   if (!(o.contact_band_min > 0.0) || !(o.contact_band_max > o.contact_band_min) || !(o.coarse_step > 0.0) ||
       !(o.max_finger_step > 0.0) || !(o.start_margin >= 0.0) || !std::isfinite(o.pregrasp_distance) ||
-      !(o.merge_distance >= 0.0) || !(o.patch_tolerance >= 0.0) || o.max_approach_iterations < 1 || o.max_close_iterations < 1 ||
+      !(o.merge_distance >= 0.0) || !(o.patch_tolerance >= 0.0) || !(o.support_lift >= 0.0) ||
+      !std::isfinite(o.support_lift) || o.max_approach_iterations < 1 || o.max_close_iterations < 1 ||
       std::abs(o.support_normal.norm() - 1.0) > 1e-6 || !std::isfinite(o.support_offset) ||
       o.robust.samples < 1 || !(o.robust.sigma_position >= 0.0) || !(o.robust.sigma_angle >= 0.0)) {
     std::ostringstream s;

@@ -14,11 +14,18 @@ namespace {
 
 class SupportObstacleTest : public test::CylinderGraspTest {
  protected:
-  static ExecutorOptions on_table(double tolerance = 0.0) {
+  static ExecutorOptions on_table(double tolerance = 0.0, double lift = ExecutorOptions().support_lift) {
     ExecutorOptions o;
     o.support_obstacle = true;
     o.support_tolerance = tolerance;
+    o.support_lift = lift;
     return o;
+  }
+  /// The side power grasp aimed 1 cm above the table, where the hand's lower half reaches under it.
+  GraspCandidate low_side_grasp() const {
+    GraspCandidate c = power_candidate();
+    c.target_O = Eigen::Vector3d(0, 0, 0.01);
+    return c;
   }
 };
 
@@ -66,15 +73,59 @@ TEST_F(FlatBoxOnTheTable, OnTheTableTheFingersStopAboveIt) {
 }
 
 TEST_F(SupportObstacleTest, HandStartingBelowTheTableIsNotExecuted) {
-  GraspExecutor executor(hand_, *object_, on_table());
-  GraspCandidate c = power_candidate();
-  c.target_O = Eigen::Vector3d(0, 0, 0.01);
-  const GraspResult r = executor.execute(c);
+  GraspExecutor executor(hand_, *object_, on_table(0.0, 0.0));
+  const GraspResult r = executor.execute(low_side_grasp());
   EXPECT_TRUE(r.starts_below_support);
+  EXPECT_EQ(r.support_lift, 0.0);
   EXPECT_TRUE(r.touches_support);
   EXPECT_FALSE(r.approach_contact);
   EXPECT_TRUE(r.contacts.empty());
   EXPECT_FALSE(r.quality.force_closure);
+}
+
+TEST_F(SupportObstacleTest, LowSideGraspIsRaisedUntilTheHandClearsTheTable) {
+  const double lift = 0.005;
+  GraspExecutor executor(hand_, *object_, on_table(0.0, lift));
+  const GraspResult r = executor.execute(low_side_grasp());
+  EXPECT_FALSE(r.starts_below_support);
+  ASSERT_GT(r.support_lift, 0.0);
+  EXPECT_NEAR(r.candidate.target_O.z(), 0.01 + r.support_lift, 1e-12);
+  EXPECT_EQ(r.candidate.target_O.head<2>(), low_side_grasp().target_O.head<2>());
+  EXPECT_TRUE(r.approach_contact);
+  EXPECT_FALSE(r.touches_support);
+  // The raised target is where a grasp starting just clear of the table must aim: 1 mm lower and
+  // the hand starts under it.
+  GraspCandidate lower = low_side_grasp();
+  lower.target_O.z() = r.candidate.target_O.z() - lift - 0.001;
+  GraspExecutor unraised(hand_, *object_, on_table(0.0, 0.0));
+  EXPECT_TRUE(unraised.execute(lower).starts_below_support);
+  lower.target_O.z() += 0.002;
+  EXPECT_FALSE(unraised.execute(lower).starts_below_support);
+}
+
+TEST_F(SupportObstacleTest, ApproachFromBelowIsNotRaised) {
+  GraspExecutor executor(hand_, *object_, on_table());
+  GraspCandidate c = power_candidate();
+  c.approach_O = Eigen::Vector3d(0, 0, 1);
+  c.target_O = Eigen::Vector3d(0, 0, 0.0);
+  const GraspResult r = executor.execute(c);
+  EXPECT_TRUE(r.starts_below_support);
+  EXPECT_EQ(r.support_lift, 0.0);
+  EXPECT_FALSE(r.quality.force_closure);
+}
+
+TEST_F(FlatBoxOnTheTable, SideGraspIsNotRaisedAboveTheObject) {
+  // The hand needs about 5 cm below its palm centre; the box is 2 cm high.
+  GraspExecutor executor(hand_, *box_object_, on_table());
+  GraspCandidate c;
+  c.approach_O = Eigen::Vector3d(0, -1, 0);
+  c.target_O = Eigen::Vector3d(0, 0, 0.01);
+  c.roll = M_PI / 2;
+  c.preshape = "power";
+  const GraspResult r = executor.execute(c);
+  EXPECT_TRUE(r.starts_below_support);
+  EXPECT_EQ(r.support_lift, 0.0);
+  EXPECT_EQ(r.candidate.target_O, c.target_O);
 }
 
 TEST_F(SupportObstacleTest, GraspClearOfTheTableIsExecutedAsWithoutIt) {

@@ -73,6 +73,14 @@ struct ExecutorOptions {
   /// contact, not force closure, GraspResult::touches_support and ::starts_below_support set).
   /// Link heights are those of their shapes' bounding-box corners (exact for boxes).
   bool support_obstacle = false;
+  /// With support_obstacle: a candidate whose hand would start the approach below the table, on a
+  /// level approach or one from above (Pd rising at most 10 degrees), is raised along the support
+  /// normal until the hand's lowest point clears the table by this much [m], the whole approach
+  /// path with it, if its target then still lies within the object's height (otherwise it is not
+  /// executed, as above). GraspResult::candidate holds the raised target and
+  /// GraspResult::support_lift the rise. 0: never raised. Our extension: a planner that knows the
+  /// table places its side grasps high enough for the hand.
+  double support_lift = 0.005;
   /// Quality parameters (friction 0.5, 8 cone edges).
   QualityOptions quality;
   /// Robust quality noise model.

@@ -28,8 +28,11 @@ struct RobustQuality {
 /// (schema medial_grasp/result/1, "grasps" entries) needs. Poses and contacts are in the object
 /// frame O [m]; quaternions are Eigen's (w, x, y, z).
 struct GraspResult {
-  /// The candidate as given (id, heuristic, approach, target, roll, preshape, d_back, slice).
+  /// The candidate as executed (id, heuristic, approach, target, roll, preshape, d_back, slice): as
+  /// given, with the preshape resolved and the target raised by support_lift.
   GraspCandidate candidate;
+  /// How far ExecutorOptions::support_lift raised the target along the support normal [m] (0: not).
+  double support_lift = 0.0;
   /// True when the approach met the object, or with ExecutorOptions::support_obstacle the table
   /// (false: the hand passed it; no closing was done).
   bool approach_contact = false;

@@ -31,6 +31,7 @@ class SimEvaluator final : public CandidateEvaluator {
     eo.support_normal = Eigen::Vector3d::UnitZ();
     eo.support_offset = info.bbox_min.z();  // The object stands on its support plane.
     eo.support_obstacle = options.support_obstacle;
+    eo.support_lift = options.support_lift;
     eo.robust.samples = options.robust_samples;
     eo.robust.friction_mean = options.friction;
     eo.robust.seed = options.seed;
@@ -40,7 +41,7 @@ class SimEvaluator final : public CandidateEvaluator {
   GraspRecord evaluate(const GraspCandidate& candidate, int worker) override {
     const GraspResult res = executor(worker).execute(candidate);
     GraspRecord g;
-    set_candidate_fields(candidate, hand_.spec(), &g);
+    set_candidate_fields(res.candidate, hand_.spec(), &g);  // the target as executed (raised on a table)
     g.hand_pose = pose_record(res.X_OH);
     g.pregrasp_pose = pose_record(res.X_OH_pregrasp);
     for (std::size_t j = 0; j < res.joint_names.size() && j < res.final_joints.size(); ++j) {

@@ -232,6 +232,7 @@ void record_params(const PlanOptions& o, double rho, double baseline_spacing, co
                {"baseline_spacing", baseline_spacing},
                {"jitter", o.jitter ? 1.0 : 0.0},
                {"support_obstacle", o.support_obstacle ? 1.0 : 0.0},
+               {"support_lift", o.support_lift},
                {"top", o.top},
                {"robust_samples", o.robust_samples},
                {"time_budget_s", o.time_budget_s}};
@@ -692,6 +693,9 @@ Status validate_plan_options(const PlanOptions& o) {
   if (o.depth_views < 0 || o.depth_views > 1000) return invalid("--views: must be in [0, 1000], got " + std::to_string(o.depth_views));
   if (!(std::isfinite(o.min_object_angle) && o.min_object_angle >= 0.0 && o.min_object_angle <= M_PI)) {
     return invalid("--min-object-angle: must be in [0, 180] deg, got " + num(o.min_object_angle * 180.0 / M_PI));
+  }
+  if (!(std::isfinite(o.support_lift) && o.support_lift >= 0.0 && o.support_lift < 1.0)) {
+    return invalid("--table-lift: must be in [0, 1) m, got " + num(o.support_lift));
   }
   if (!(std::isfinite(o.thumb_clearance) && o.thumb_clearance >= 0.0 && o.thumb_clearance < 1.0)) {
     return invalid("--thumb-clearance: must be in [0, 1) m, got " + num(o.thumb_clearance));

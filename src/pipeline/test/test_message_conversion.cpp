@@ -256,6 +256,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   r.options.pinch_thin_objects = false;
   r.options.flat_top_grasps = false;
   r.options.support_obstacle = true;
+  r.options.support_lift = 0.1 / 7.0;
   msg::ObjectRequest m;
   ASSERT_TRUE(mg::request_to_message(r, &m).ok());
   EXPECT_EQ(m.source_kind(), msg::ObjectRequest_Constants::SOURCE_BUILTIN);
@@ -282,6 +283,7 @@ TEST(MessageConversion, RequestRoundTripKeepsOptionsExactly) {
   EXPECT_FALSE(back.options.pinch_thin_objects);
   EXPECT_FALSE(back.options.flat_top_grasps);
   EXPECT_TRUE(back.options.support_obstacle);
+  EXPECT_EQ(back.options.support_lift, 0.1 / 7.0);
   EXPECT_FALSE(back.options.d_thresh.has_value());
 }
 

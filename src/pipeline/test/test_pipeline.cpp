@@ -141,20 +141,25 @@ TEST(Pipeline, OnATableNoGraspHoldsBelowItAndItIsRecorded) {
   ASSERT_TRUE(mg::plan(o, &plain).ok());
   o.support_obstacle = true;
   ASSERT_TRUE(mg::plan(o, &table).ok());
-  // The same candidates, evaluated on the table: the side grasps low on the can and the grasps
-  // from below start under it and fail; no force-closure grasp reaches below it.
+  // The same candidates, evaluated on the table: the side grasps low on the can are raised until
+  // the hand clears it (the record holds the raised target); no force-closure grasp reaches below
+  // it.
   ASSERT_EQ(plain.grasps.size(), table.grasps.size());
-  std::size_t plain_below = 0, table_below = 0, table_fc = 0;
+  std::size_t plain_below = 0, table_below = 0, table_fc = 0, raised = 0;
   for (std::size_t i = 0; i < table.grasps.size(); ++i) {
-    EXPECT_EQ(plain.grasps[i].target, table.grasps[i].target);
+    const Eigen::Vector3d rise = table.grasps[i].target - plain.grasps[i].target;
+    EXPECT_EQ(rise.head<2>(), Eigen::Vector2d::Zero()) << "grasp " << i;
+    EXPECT_GE(rise.z(), 0.0) << "grasp " << i;
+    raised += rise.z() > 0.0;
     plain_below += plain.grasps[i].touches_support;
     table_below += table.grasps[i].touches_support;
     table_fc += table.grasps[i].force_closure;
     EXPECT_FALSE(table.grasps[i].force_closure && table.grasps[i].touches_support) << "grasp " << i;
   }
   EXPECT_GT(plain_below, 0u);
-  EXPECT_GT(table_below, 0u);
+  EXPECT_LT(table_below, plain_below);
   EXPECT_GT(table_fc, 0u);
+  EXPECT_GT(raised, 0u);
   EXPECT_DOUBLE_EQ(plain.params.at("support_obstacle"), 0.0);
   EXPECT_DOUBLE_EQ(table.params.at("support_obstacle"), 1.0);
 }
@@ -379,6 +384,8 @@ TEST(Pipeline, BadOptionsNameTheOption) {
       {[](mg::PlanOptions* o) { o->min_object_angle = std::nan(""); }, "--min-object-angle"},
       {[](mg::PlanOptions* o) { o->thumb_clearance = -0.01; }, "--thumb-clearance"},
       {[](mg::PlanOptions* o) { o->thumb_clearance = std::nan(""); }, "--thumb-clearance"},
+      {[](mg::PlanOptions* o) { o->support_lift = -0.001; }, "--table-lift"},
+      {[](mg::PlanOptions* o) { o->support_lift = std::nan(""); }, "--table-lift"},
   };
   for (const Case& c : cases) {
     mg::PlanOptions o;

@@ -273,6 +273,7 @@ Status request_to_message(const PlanRequest& request, msg::ObjectRequest* out) {
   params.emplace_back("flat_top_grasps", o.flat_top_grasps ? "true" : "false");
   params.emplace_back("pinch_thin_objects", o.pinch_thin_objects ? "true" : "false");
   params.emplace_back("support_obstacle", o.support_obstacle ? "true" : "false");
+  params.emplace_back("support_lift", number(o.support_lift));
   if (!o.d_back.empty()) {
     std::string list;
     for (double d : o.d_back) list += (list.empty() ? "" : ",") + number(d);
@@ -398,6 +399,7 @@ Status request_from_message(const msg::ObjectRequest& in, PlanRequest* out) {
     else if (name == "flat_top_grasps") ok = parse_bool(value, &o.flat_top_grasps);
     else if (name == "pinch_thin_objects") ok = parse_bool(value, &o.pinch_thin_objects);
     else if (name == "support_obstacle") ok = parse_bool(value, &o.support_obstacle);
+    else if (name == "support_lift") ok = dbl(&o.support_lift);
     else if (name == "baseline_spacing") ok = opt(&o.baseline_spacing);
     else if (name == "friction") ok = dbl(&o.friction);
     else if (name == "approach_axis") ok = parse_approach_convention(value, &o.approach_axis);
