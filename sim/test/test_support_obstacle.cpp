@@ -14,7 +14,7 @@ namespace {
 
 class SupportObstacleTest : public test::CylinderGraspTest {
  protected:
-  static ExecutorOptions on_table(double tolerance = 0.0, double lift = ExecutorOptions().support_lift) {
+  static ExecutorOptions on_table(double tolerance = 0.0, double lift = 0.0) {
     ExecutorOptions o;
     o.support_obstacle = true;
     o.support_tolerance = tolerance;
@@ -73,7 +73,8 @@ TEST_F(FlatBoxOnTheTable, OnTheTableTheFingersStopAboveIt) {
 }
 
 TEST_F(SupportObstacleTest, HandStartingBelowTheTableIsNotExecuted) {
-  GraspExecutor executor(hand_, *object_, on_table(0.0, 0.0));
+  EXPECT_EQ(ExecutorOptions().support_lift, 0.0) << "raising is opt-in";
+  GraspExecutor executor(hand_, *object_, on_table());
   const GraspResult r = executor.execute(low_side_grasp());
   EXPECT_TRUE(r.starts_below_support);
   EXPECT_EQ(r.support_lift, 0.0);
@@ -104,7 +105,7 @@ TEST_F(SupportObstacleTest, LowSideGraspIsRaisedUntilTheHandClearsTheTable) {
 }
 
 TEST_F(SupportObstacleTest, ApproachFromBelowIsNotRaised) {
-  GraspExecutor executor(hand_, *object_, on_table());
+  GraspExecutor executor(hand_, *object_, on_table(0.0, 0.005));
   GraspCandidate c = power_candidate();
   c.approach_O = Eigen::Vector3d(0, 0, 1);
   c.target_O = Eigen::Vector3d(0, 0, 0.0);
@@ -116,7 +117,7 @@ TEST_F(SupportObstacleTest, ApproachFromBelowIsNotRaised) {
 
 TEST_F(FlatBoxOnTheTable, SideGraspIsNotRaisedAboveTheObject) {
   // The hand needs about 5 cm below its palm centre; the box is 2 cm high.
-  GraspExecutor executor(hand_, *box_object_, on_table());
+  GraspExecutor executor(hand_, *box_object_, on_table(0.0, 0.005));
   GraspCandidate c;
   c.approach_O = Eigen::Vector3d(0, -1, 0);
   c.target_O = Eigen::Vector3d(0, 0, 0.01);

@@ -146,8 +146,9 @@ struct PlanOptions {
   /// With support_obstacle: a candidate whose hand would start below the table on a level approach
   /// or one from above is raised until the hand clears the table by this much [m], if its target
   /// stays within the object's height (ExecutorOptions::support_lift; the record holds the raised
-  /// target). 0: never raised. Range [0, 1).
-  double support_lift = 0.005;
+  /// target). 0 (the default): never raised; raised candidates mostly duplicate higher ones.
+  /// Range [0, 1).
+  double support_lift = 0.0;
   /// Worker threads for the evaluation; 0: every core.
   int jobs = 0;
   /// Also rank the K best grasps by robust quality (0: none).

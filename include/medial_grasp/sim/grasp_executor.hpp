@@ -78,9 +78,10 @@ struct ExecutorOptions {
   /// normal until the hand's lowest point clears the table by this much [m], the whole approach
   /// path with it, if its target then still lies within the object's height (otherwise it is not
   /// executed, as above). GraspResult::candidate holds the raised target and
-  /// GraspResult::support_lift the rise. 0: never raised. Our extension: a planner that knows the
-  /// table places its side grasps high enough for the hand.
-  double support_lift = 0.005;
+  /// GraspResult::support_lift the rise. 0 (the default): never raised. Our extension. Raised
+  /// candidates mostly become near-duplicates of higher ones (README, On a table), which inflates
+  /// a force-closure percentage over candidates: opt in.
+  double support_lift = 0.0;
   /// Quality parameters (friction 0.5, 8 cone edges).
   QualityOptions quality;
   /// Robust quality noise model.

@@ -111,7 +111,8 @@ void add_paper_options(CLI::App* app, PlanCli* c, bool with_object_settings) {
                 "it; a hand starting below it is not executed). Off: the paper's scene, the object alone");
   app->add_option("--table-lift", o.support_lift,
                   "With --table: raise a level or downward approach whose hand would start below the table until "
-                  "the hand clears it by this much [m], if the target stays within the object's height (0: never)")
+                  "the hand clears it by this much [m], if the target stays within the object's height (0: never; "
+                  "raised grasps mostly duplicate higher ones)")
       ->capture_default_str();
   app->add_option("--approach-axis", c->approach_axis,
                   "Hand axis moved along the approach direction: palm_normal (Berenson et al.) or gcp "

@@ -131,37 +131,63 @@ TEST(Pipeline, ThinSectionsArePinchedByDefaultAndItIsRecorded) {
   EXPECT_DOUBLE_EQ(rested.params.at("pinch_thin_objects"), 0.0);
 }
 
-TEST(Pipeline, OnATableNoGraspHoldsBelowItAndItIsRecorded) {
+/// The salt can at rho = 2 cm without a table, on one, and on one with raising.
+struct TablePlans {
+  mg::PlanResult plain, table, raised;
+};
+
+TablePlans plan_salt_can_on_tables() {
   mg::PlanOptions o;
   EXPECT_FALSE(o.support_obstacle) << "the paper's scene has no table";
+  EXPECT_EQ(o.support_lift, 0.0) << "raising is opt-in";
   o.object = "salt_can";
   o.resolution = 0.02;
   o.jobs = 2;
-  mg::PlanResult plain, table;
-  ASSERT_TRUE(mg::plan(o, &plain).ok());
+  TablePlans p;
+  EXPECT_TRUE(mg::plan(o, &p.plain).ok());
   o.support_obstacle = true;
-  ASSERT_TRUE(mg::plan(o, &table).ok());
-  // The same candidates, evaluated on the table: the side grasps low on the can are raised until
-  // the hand clears it (the record holds the raised target); no force-closure grasp reaches below
-  // it.
-  ASSERT_EQ(plain.grasps.size(), table.grasps.size());
-  std::size_t plain_below = 0, table_below = 0, table_fc = 0, raised = 0;
-  for (std::size_t i = 0; i < table.grasps.size(); ++i) {
-    const Eigen::Vector3d rise = table.grasps[i].target - plain.grasps[i].target;
+  EXPECT_TRUE(mg::plan(o, &p.table).ok());
+  o.support_lift = 0.005;
+  EXPECT_TRUE(mg::plan(o, &p.raised).ok());
+  return p;
+}
+
+TEST(Pipeline, OnATableNoGraspHoldsBelowItAndItIsRecorded) {
+  const TablePlans p = plan_salt_can_on_tables();
+  // The same candidates and targets, evaluated on the table: the side grasps low on the can start
+  // under it and fail; no force-closure grasp reaches below it.
+  ASSERT_EQ(p.plain.grasps.size(), p.table.grasps.size());
+  std::size_t plain_below = 0, table_below = 0, table_fc = 0;
+  for (std::size_t i = 0; i < p.table.grasps.size(); ++i) {
+    EXPECT_EQ(p.table.grasps[i].target, p.plain.grasps[i].target) << "grasp " << i;
+    plain_below += p.plain.grasps[i].touches_support;
+    table_below += p.table.grasps[i].touches_support;
+    table_fc += p.table.grasps[i].force_closure;
+    EXPECT_FALSE(p.table.grasps[i].force_closure && p.table.grasps[i].touches_support) << "grasp " << i;
+  }
+  EXPECT_GT(plain_below, 0u);
+  EXPECT_GT(table_below, 0u);
+  EXPECT_GT(table_fc, 0u);
+  EXPECT_DOUBLE_EQ(p.plain.params.at("support_obstacle"), 0.0);
+  EXPECT_DOUBLE_EQ(p.table.params.at("support_obstacle"), 1.0);
+  EXPECT_DOUBLE_EQ(p.table.params.at("support_lift"), 0.0);
+}
+
+TEST(Pipeline, OnATableRaisedGraspsRecordTheRaisedTarget) {
+  const TablePlans p = plan_salt_can_on_tables();
+  ASSERT_EQ(p.table.grasps.size(), p.raised.grasps.size());
+  std::size_t table_below = 0, raised_below = 0, raised = 0;
+  for (std::size_t i = 0; i < p.raised.grasps.size(); ++i) {
+    const Eigen::Vector3d rise = p.raised.grasps[i].target - p.table.grasps[i].target;
     EXPECT_EQ(rise.head<2>(), Eigen::Vector2d::Zero()) << "grasp " << i;
     EXPECT_GE(rise.z(), 0.0) << "grasp " << i;
     raised += rise.z() > 0.0;
-    plain_below += plain.grasps[i].touches_support;
-    table_below += table.grasps[i].touches_support;
-    table_fc += table.grasps[i].force_closure;
-    EXPECT_FALSE(table.grasps[i].force_closure && table.grasps[i].touches_support) << "grasp " << i;
+    table_below += p.table.grasps[i].touches_support;
+    raised_below += p.raised.grasps[i].touches_support;
   }
-  EXPECT_GT(plain_below, 0u);
-  EXPECT_LT(table_below, plain_below);
-  EXPECT_GT(table_fc, 0u);
   EXPECT_GT(raised, 0u);
-  EXPECT_DOUBLE_EQ(plain.params.at("support_obstacle"), 0.0);
-  EXPECT_DOUBLE_EQ(table.params.at("support_obstacle"), 1.0);
+  EXPECT_LT(raised_below, table_below);
+  EXPECT_DOUBLE_EQ(p.raised.params.at("support_lift"), 0.005);
 }
 
 TEST(Pipeline, GcpFramePinchesThinSectionsByItsOwnShift) {
