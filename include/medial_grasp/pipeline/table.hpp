@@ -132,8 +132,11 @@ std::vector<TableGoal> table_goals(const std::vector<TableRow>& rows, const std:
                                    const std::string& baseline = "surface-normal");
 
 /// The table as Markdown (paper numbers side by side) and as CSV with a header line.
-/// `approach_axis` (approach_convention_name of TableOptions::plan) is stated under the title.
-std::string table_markdown(const std::vector<TableRow>& rows, const std::string& approach_axis = "palm_normal");
+/// `approach_axis` (approach_convention_name of TableOptions::plan) is stated under the title, and
+/// so is `on_table` (PlanOptions::support_obstacle: evaluated with the support plane as a table,
+/// where FC clear % equals FC %).
+std::string table_markdown(const std::vector<TableRow>& rows, const std::string& approach_axis = "palm_normal",
+                           bool on_table = false);
 std::string table_csv(const std::vector<TableRow>& rows);
 
 /// Columns of table_csv(), in order.

@@ -348,7 +348,8 @@ struct TableCommand {
     printer.finish();
     const std::string md = (std::filesystem::path(out_dir) / "table.md").string();
     const std::string csv = (std::filesystem::path(out_dir) / "table.csv").string();
-    const std::string markdown = mg::table_markdown(rows, mg::approach_convention_name(options.plan.approach_axis));
+    const std::string markdown = mg::table_markdown(rows, mg::approach_convention_name(options.plan.approach_axis),
+                                                    options.plan.support_obstacle);
     int rc = report(mg::write_file_atomically(md, markdown), "");
     if (rc == 0) rc = report(mg::write_file_atomically(csv, mg::table_csv(rows)), "");
     if (rc != 0) return rc;

@@ -237,12 +237,15 @@ std::string table_csv(const std::vector<TableRow>& rows) {
   return out.str();
 }
 
-std::string table_markdown(const std::vector<TableRow>& rows, const std::string& approach_axis) {
+std::string table_markdown(const std::vector<TableRow>& rows, const std::string& approach_axis, bool on_table) {
   std::ostringstream out;
   out << "# Table I reproduced\n\n"
       << "Hand axis moved along the approach direction: " << approach_axis
       << (approach_axis == "gcp" ? " (the hand model's grasp centre point frame, axis and point).\n\n"
                                  : " (the palm normal, Berenson et al.).\n\n")
+      << (on_table ? "Evaluated on a table (--table): the support plane is an obstacle to the hand, unlike the "
+                     "paper's scene, so every FC grasp is clear of it.\n\n"
+                   : "")
       << "Candidates and force-closure (FC) percentage per planner, side by side with the paper's own\n"
       << "numbers (Przybylski et al., Table I; `-` where the paper has none). FC % is over every evaluated\n"
       << "candidate (both d_back values); median eps is the median L1 epsilon of the FC grasps. FC/CPU-s\n"
@@ -250,7 +253,8 @@ std::string table_markdown(const std::vector<TableRow>& rows, const std::string&
       << "and 10 deg; t(10 FC) is single-core evaluation time, in candidate order, to the 10th FC grasp;\n"
       << "robust top FC is the mean robust FC rate of the best grasps by robust quality (their number in\n"
       << "brackets; `-` when not asked for with --top). FC clear % counts only the FC grasps with no hand\n"
-      << "link below the support plane (the evaluator, like the paper's, has no table and flags them).\n\n"
+      << (on_table ? "link below the support plane.\n\n"
+                   : "link below the support plane (the evaluator, like the paper's, has no table and flags them).\n\n")
       << "| object | planner | candidates | FC % | FC clear % | paper candidates | paper FC % | median eps | FC/CPU-s | distinct FC | "
          "t(10 FC) [s] | robust top FC | status |\n"
       << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";

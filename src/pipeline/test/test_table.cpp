@@ -76,6 +76,19 @@ TEST(Table, CsvAndMarkdownColumns) {
   EXPECT_EQ(md.find("Partial views"), std::string::npos) << md;
 }
 
+TEST(Table, MarkdownSaysWhetherTheGraspsWereEvaluatedOnATable) {
+  mg::TableRow row;
+  row.object = "salt_can";
+  row.planner = "medial";
+  row.status = "ok";
+  const std::string plain = mg::table_markdown({row});
+  const std::string table = mg::table_markdown({row}, "palm_normal", true);
+  EXPECT_EQ(plain.find("Evaluated on a table"), std::string::npos) << plain;
+  EXPECT_NE(plain.find("has no table and flags them"), std::string::npos) << plain;
+  EXPECT_NE(table.find("Evaluated on a table (--table)"), std::string::npos) << table;
+  EXPECT_EQ(table.find("has no table"), std::string::npos) << table;
+}
+
 TEST(Table, MedianEpsilonIsOverForceClosureGraspsOnly) {
   std::vector<mg::GraspRecord> g(5);
   const double eps[] = {0.9, 0.1, 0.3, 0.2, 0.0};
