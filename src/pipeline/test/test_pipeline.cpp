@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -131,63 +132,68 @@ TEST(Pipeline, ThinSectionsArePinchedByDefaultAndItIsRecorded) {
   EXPECT_DOUBLE_EQ(rested.params.at("pinch_thin_objects"), 0.0);
 }
 
-/// The salt can at rho = 2 cm without a table, on one, and on one with raising.
-struct TablePlans {
-  mg::PlanResult plain, table, raised;
+/// The salt can at rho = 2 cm without a table, on one, and on one with raising. Each is planned
+/// when a test first asks for it (ctest runs every test in a process of its own).
+class OnATable : public ::testing::Test {
+ protected:
+  static const mg::PlanResult& plan_on(bool table, double lift) {
+    static std::map<std::pair<bool, double>, mg::PlanResult> plans;
+    const auto key = std::make_pair(table, lift);
+    auto it = plans.find(key);
+    if (it == plans.end()) {
+      mg::PlanOptions o;
+      EXPECT_FALSE(o.support_obstacle) << "the paper's scene has no table";
+      EXPECT_EQ(o.support_lift, 0.0) << "raising is opt-in";
+      o.object = "salt_can";
+      o.resolution = 0.02;
+      o.jobs = 2;
+      o.support_obstacle = table;
+      o.support_lift = lift;
+      it = plans.emplace(key, mg::PlanResult{}).first;
+      EXPECT_TRUE(mg::plan(o, &it->second).ok());
+    }
+    return it->second;
+  }
 };
 
-TablePlans plan_salt_can_on_tables() {
-  mg::PlanOptions o;
-  EXPECT_FALSE(o.support_obstacle) << "the paper's scene has no table";
-  EXPECT_EQ(o.support_lift, 0.0) << "raising is opt-in";
-  o.object = "salt_can";
-  o.resolution = 0.02;
-  o.jobs = 2;
-  TablePlans p;
-  EXPECT_TRUE(mg::plan(o, &p.plain).ok());
-  o.support_obstacle = true;
-  EXPECT_TRUE(mg::plan(o, &p.table).ok());
-  o.support_lift = 0.005;
-  EXPECT_TRUE(mg::plan(o, &p.raised).ok());
-  return p;
-}
-
-TEST(Pipeline, OnATableNoGraspHoldsBelowItAndItIsRecorded) {
-  const TablePlans p = plan_salt_can_on_tables();
+TEST_F(OnATable, NoGraspHoldsBelowItAndItIsRecorded) {
+  const mg::PlanResult& plain = plan_on(false, 0.0);
+  const mg::PlanResult& table = plan_on(true, 0.0);
   // The same candidates and targets, evaluated on the table: the side grasps low on the can start
   // under it and fail; no force-closure grasp reaches below it.
-  ASSERT_EQ(p.plain.grasps.size(), p.table.grasps.size());
+  ASSERT_EQ(plain.grasps.size(), table.grasps.size());
   std::size_t plain_below = 0, table_below = 0, table_fc = 0;
-  for (std::size_t i = 0; i < p.table.grasps.size(); ++i) {
-    EXPECT_EQ(p.table.grasps[i].target, p.plain.grasps[i].target) << "grasp " << i;
-    plain_below += p.plain.grasps[i].touches_support;
-    table_below += p.table.grasps[i].touches_support;
-    table_fc += p.table.grasps[i].force_closure;
-    EXPECT_FALSE(p.table.grasps[i].force_closure && p.table.grasps[i].touches_support) << "grasp " << i;
+  for (std::size_t i = 0; i < table.grasps.size(); ++i) {
+    EXPECT_EQ(table.grasps[i].target, plain.grasps[i].target) << "grasp " << i;
+    plain_below += plain.grasps[i].touches_support;
+    table_below += table.grasps[i].touches_support;
+    table_fc += table.grasps[i].force_closure;
+    EXPECT_FALSE(table.grasps[i].force_closure && table.grasps[i].touches_support) << "grasp " << i;
   }
   EXPECT_GT(plain_below, 0u);
   EXPECT_GT(table_below, 0u);
   EXPECT_GT(table_fc, 0u);
-  EXPECT_DOUBLE_EQ(p.plain.params.at("support_obstacle"), 0.0);
-  EXPECT_DOUBLE_EQ(p.table.params.at("support_obstacle"), 1.0);
-  EXPECT_DOUBLE_EQ(p.table.params.at("support_lift"), 0.0);
+  EXPECT_DOUBLE_EQ(plain.params.at("support_obstacle"), 0.0);
+  EXPECT_DOUBLE_EQ(table.params.at("support_obstacle"), 1.0);
+  EXPECT_DOUBLE_EQ(table.params.at("support_lift"), 0.0);
 }
 
-TEST(Pipeline, OnATableRaisedGraspsRecordTheRaisedTarget) {
-  const TablePlans p = plan_salt_can_on_tables();
-  ASSERT_EQ(p.table.grasps.size(), p.raised.grasps.size());
-  std::size_t table_below = 0, raised_below = 0, raised = 0;
-  for (std::size_t i = 0; i < p.raised.grasps.size(); ++i) {
-    const Eigen::Vector3d rise = p.raised.grasps[i].target - p.table.grasps[i].target;
+TEST_F(OnATable, RaisedGraspsRecordTheRaisedTarget) {
+  const mg::PlanResult& table = plan_on(true, 0.0);
+  const mg::PlanResult& raised = plan_on(true, 0.005);
+  ASSERT_EQ(table.grasps.size(), raised.grasps.size());
+  std::size_t table_below = 0, raised_below = 0, raised_count = 0;
+  for (std::size_t i = 0; i < raised.grasps.size(); ++i) {
+    const Eigen::Vector3d rise = raised.grasps[i].target - table.grasps[i].target;
     EXPECT_EQ(rise.head<2>(), Eigen::Vector2d::Zero()) << "grasp " << i;
     EXPECT_GE(rise.z(), 0.0) << "grasp " << i;
-    raised += rise.z() > 0.0;
-    table_below += p.table.grasps[i].touches_support;
-    raised_below += p.raised.grasps[i].touches_support;
+    raised_count += rise.z() > 0.0;
+    table_below += table.grasps[i].touches_support;
+    raised_below += raised.grasps[i].touches_support;
   }
-  EXPECT_GT(raised, 0u);
+  EXPECT_GT(raised_count, 0u);
   EXPECT_LT(raised_below, table_below);
-  EXPECT_DOUBLE_EQ(p.raised.params.at("support_lift"), 0.005);
+  EXPECT_DOUBLE_EQ(raised.params.at("support_lift"), 0.005);
 }
 
 TEST(Pipeline, GcpFramePinchesThinSectionsByItsOwnShift) {
